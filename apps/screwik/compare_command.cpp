@@ -25,8 +25,10 @@ namespace {
 // The peer every comparison is measured against when it is built: KDL's joint-limited
 // Newton–Raphson, the solver of TRAC-IK's published baseline.
 constexpr char kPeer[] = "kdl-nr-jl";
-// screwik's own backends (backends/niccd/), compared by default when registered.
-constexpr const char* kNativeBackends[] = {"nr", "ccd", "iccd", "niccd"};
+// Compared by default after the default chain, when registered: screwik's own backends
+// (backends/niccd/), then the fastest backend of each peer library (README, "Backends").
+constexpr const char* kDefaultBackends[] = {"lm",   "niccd",       "nr",      "ccd",
+                                            "iccd", "nlopt-lbfgs", "ceres-lm"};
 
 struct CompareOptions {
   RobotOption robot;
@@ -43,7 +45,7 @@ struct CompareOptions {
 std::vector<std::string> default_backends() {
   const BackendRegistry& registry = BackendRegistry::global();
   std::vector<std::string> names = {default_solver_chain()};
-  for (const char* name : kNativeBackends) {
+  for (const char* name : kDefaultBackends) {
     if (registry.contains(name) && std::find(names.begin(), names.end(), name) == names.end()) {
       names.emplace_back(name);
     }
@@ -150,7 +152,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   command->add_option("--backends", options->backends,
                       "comma-separated backends or chains a+b (default: " + default_solver_chain() +
-                          ", every native backend, and kdl-nr-jl when built)");
+                          ", every native backend, nlopt-lbfgs, ceres-lm and kdl-nr-jl when "
+                          "built)");
   command->add_option("--start", options->start, "initial guesses: nominal (mid-limits) or random")
       ->check(CLI::IsMember({"nominal", "random"}))
       ->capture_default_str();

@@ -5,9 +5,7 @@
 
 namespace screwik::cli {
 
-std::string default_solver_chain() {
-  return BackendRegistry::global().contains("nlopt-lbfgs") ? "nlopt-lbfgs" : "niccd+nr";
-}
+std::string default_solver_chain() { return "lm"; }
 
 void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help) {
   command.add_option("--tol-rot", tol_rot, "bound on Err_R = ||R - R_e||_F (eq. 77)")

@@ -14,11 +14,12 @@
 namespace screwik::cli {
 
 // The solver used when --backend / --backends is not given: the one place in apps that names it.
-// Chosen by measurement (README.md, "Backends"; standard tolerance, 5 ms budget, restarts, CPU
-// time): nlopt-lbfgs reached 100 % on UR5 and WAM7R at a mean of 52 and 65 µs, and 99.2 % on
-// random 5–8-joint mixed chains with limits (niccd+nr: 99 %, 100 %, 83.4 %, at 207, 122 µs).
-// Where NLopt is not built, the best native chain, niccd+nr. Call after the backends are
-// registered.
+// Chosen by measurement (README.md, "Backends"; standard tolerance, 5 ms budget, restarts): lm,
+// with no fallback, reached 100 % on 1,000 UR5 and WAM7R targets and on 5,000 random 5–8-joint
+// mixed chains with limits, at means of 25, 21 and 28 µs, 2.5–4.5 times faster than the next
+// best (nlopt-lbfgs: 100 %, 100 %, 99.9 %); a fallback after lm (lm+nlopt-lbfgs) only slowed
+// the mixed chains (56 µs), as restarting lm from a new seed is cheaper than a second method.
+// It is native, so every build has it.
 std::string default_solver_chain();
 
 struct SolverFlags {

@@ -1,4 +1,4 @@
-# The paper's native solvers: nr, ccd, iccd, niccd. Depends on the core only.
+# The native solvers: the paper's nr, ccd, iccd, niccd, and lm. Depends on the core only.
 add_library(screwik_niccd
   src/joint_groups.cpp
   src/native_workspace.cpp
@@ -10,6 +10,7 @@ add_library(screwik_niccd
   src/ccd_backend.cpp
   src/iccd_backend.cpp
   src/niccd_backend.cpp
+  src/levenberg_marquardt_backend.cpp
   src/niccd_registration.cpp)
 add_library(screwik::niccd ALIAS screwik_niccd)
 set_target_properties(screwik_niccd PROPERTIES EXPORT_NAME niccd OUTPUT_NAME screwik_niccd)

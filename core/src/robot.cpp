@@ -241,6 +241,8 @@ Robot Robot::scaled(double k, std::string length_unit) const {
 }
 
 double wrap_angle(double angle) {
+  // Most angles are already in range, and std::remainder is slow.
+  if (angle > -kPi && angle <= kPi) return angle;
   double a = std::remainder(angle, 2.0 * kPi);  // in [−π, π]
   if (a <= -kPi) a += 2.0 * kPi;
   return a;

@@ -1,9 +1,9 @@
-// What every peer backend (Ceres, NLopt, KDL) must do, judged by screwik's own forward kinematics
-// of the returned Θ, never by the backend's claim: registration, settings and input validation,
-// the time budget, SolveOptions::lambda, random reachable UR5 and WAM7R targets, joint limits as
-// bounds, and concurrent solves. Each case names a backend and the bounds observed for it; cases
-// whose library this build lacks are left out. What is particular to one backend stays in its
-// own test file next to this one.
+// What every peer backend (Ceres, NLopt, KDL) and the native "lm" must do, judged by screwik's
+// own forward kinematics of the returned Θ, never by the backend's claim: registration, settings
+// and input validation, the time budget, SolveOptions::lambda, random reachable UR5 and WAM7R
+// targets, joint limits as bounds, and concurrent solves. Each case names a backend and the
+// bounds observed for it; cases whose library this build lacks are left out. What is particular
+// to one backend stays in its own test file (lm: niccd/levenberg_marquardt_test.cpp).
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -179,7 +179,8 @@ TEST_P(PeerBackendTest, ConcurrentSolvesMatchSerialOnes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Peers, PeerBackendTest,
-                         ::testing::ValuesIn(built<BackendCase>({{"ceres-lm", 200, 100},
+                         ::testing::ValuesIn(built<BackendCase>({{"lm", 100, 100},
+                                                                 {"ceres-lm", 200, 100},
                                                                  {"ceres-dogleg", 200, 100},
                                                                  {"nlopt-lbfgs", 1000, 1000},
                                                                  {"nlopt-slsqp", 1000, 1000},
@@ -248,7 +249,8 @@ TEST_P(IterationTracingBackendTest, RecordsATraceFromTheSeed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Peers, IterationTracingBackendTest,
-                         ::testing::ValuesIn(built<BackendCase>({{"ceres-lm", 200, 100},
+                         ::testing::ValuesIn(built<BackendCase>({{"lm", 100, 100},
+                                                                 {"ceres-lm", 200, 100},
                                                                  {"ceres-dogleg", 200, 100},
                                                                  {"nlopt-lbfgs", 1000, 1000},
                                                                  {"nlopt-slsqp", 1000, 1000},
@@ -292,10 +294,12 @@ TEST_P(RandomTargetsTest, ReachesMostRandomTargetsAndClaimsOnlyTrueSuccesses) {
   EXPECT_GE(successes, c.min_successes);
 }
 
-// Observed of 60: Ceres LM and dogleg 52 (UR5), 60 (WAM7R); NLopt L-BFGS 52, 60; SLSQP 54, 60;
-// truncated Newton 53, 60; KDL NR_JL 48, 60; LMA 54, 60.
+// Observed of 60 (UR5, WAM7R): lm 52, 60; Ceres LM 51, 60; dogleg 52, 60; NLopt L-BFGS 53, 60;
+// SLSQP 54, 59; truncated Newton 53, 60; KDL NR_JL 49, 60; LMA 54, 60.
 INSTANTIATE_TEST_SUITE_P(Peers, RandomTargetsTest,
                          ::testing::ValuesIn(built<BoundedCase>({
+                             {"lm", "ur5", 100, 49},
+                             {"lm", "wam7r", 100, 57},
                              {"ceres-lm", "ur5", 200, 49},
                              {"ceres-lm", "wam7r", 200, 57},
                              {"ceres-dogleg", "ur5", 200, 49},
@@ -338,9 +342,11 @@ TEST_P(JointLimitsTest, KeepsEveryIterateWithinJointLimits) {
   EXPECT_GE(successes, c.min_successes);
 }
 
-// Observed of 30: Ceres LM 14, dogleg 12; NLopt L-BFGS 5, SLSQP 8, truncated Newton 4; NR_JL 11.
+// Observed of 30: lm 10; Ceres LM 14, dogleg 12; NLopt L-BFGS 5, SLSQP 8, truncated Newton 4;
+// NR_JL 11.
 INSTANTIATE_TEST_SUITE_P(Peers, JointLimitsTest,
                          ::testing::ValuesIn(built<BoundedCase>({
+                             {"lm", "ur5-limited", 100, 7},
                              {"ceres-lm", "ur5-limited", 100, 9},
                              {"ceres-dogleg", "ur5-limited", 100, 9},
                              {"nlopt-lbfgs", "ur5-limited", 1000, 2},

@@ -1,3 +1,4 @@
+#include "levenberg_marquardt_backend.hpp"
 #include "native_backends.hpp"
 #include "screwik/backends/niccd.hpp"
 
@@ -11,6 +12,8 @@ void register_niccd_backends(BackendRegistry& registry) {
   registry.add("iccd", IccdBackend().description(), [] { return std::make_unique<IccdBackend>(); });
   registry.add("niccd", NiccdBackend().description(),
                [] { return std::make_unique<NiccdBackend>(); });
+  registry.add("lm", LevenbergMarquardtBackend().description(),
+               [] { return std::make_unique<LevenbergMarquardtBackend>(); });
 }
 
 }  // namespace screwik

@@ -26,7 +26,7 @@ TEST(NativeAllocation, SolvesAllocateNothingAfterWarmUp) {
                               forward_kinematics(robot, test::random_configuration(robot, rng)));
       seeds.push_back(test::random_configuration(robot, rng));
     }
-    for (const char* name : {"nr", "ccd", "iccd", "niccd"}) {
+    for (const char* name : {"nr", "ccd", "iccd", "niccd", "lm"}) {
       const auto backend = registry.make(name);
       const auto ws = backend->make_workspace(robot);
       SolveOptions options;

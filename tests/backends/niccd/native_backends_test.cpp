@@ -16,7 +16,7 @@ namespace screwik {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-const char* const kNative[] = {"nr", "ccd", "iccd", "niccd"};
+const char* const kNative[] = {"nr", "ccd", "iccd", "niccd", "lm"};
 
 TEST(NativeBackends, AreRegisteredWithDescriptions) {
   register_builtin_backends();
@@ -214,20 +214,22 @@ TEST(NativeBackends, ConcurrentSolvesMatchSerialOnes) {
   }
 }
 
-TEST(NativeBackends, NiccdDoesNotDependOnTheLengthUnit) {
+TEST(NativeBackends, NiccdAndLmDoNotDependOnTheLengthUnit) {
   const Robot mm = builtin_robot("ur5");
   const Robot m = mm.scaled(1e-3, "m");
   const test::PaperRobot& paper = test::paper_robot("ur5");
   Eigen::Matrix4d target_m = paper.T_goal_computed;
   target_m.topRightCorner<3, 1>() *= 1e-3;
-  const SolveResult in_mm =
-      make_backend("niccd")->solve(Objective(mm, paper.T_goal_computed), paper.theta_in.at("in2"));
-  const SolveResult in_m =
-      make_backend("niccd")->solve(Objective(m, target_m), paper.theta_in.at("in2"));
-  ASSERT_TRUE(in_mm.converged());
-  ASSERT_TRUE(in_m.converged());
-  EXPECT_EQ(in_mm.iterations, in_m.iterations);
-  EXPECT_LT((in_mm.q - in_m.q).norm(), 1e-6);
+  for (const char* name : {"niccd", "lm"}) {
+    const auto backend = make_backend(name);
+    const SolveResult in_mm =
+        backend->solve(Objective(mm, paper.T_goal_computed), paper.theta_in.at("in1"));
+    const SolveResult in_m = backend->solve(Objective(m, target_m), paper.theta_in.at("in1"));
+    ASSERT_TRUE(in_mm.converged()) << name;
+    ASSERT_TRUE(in_m.converged()) << name;
+    EXPECT_EQ(in_mm.iterations, in_m.iterations) << name;
+    EXPECT_LT((in_mm.q - in_m.q).norm(), 1e-6) << name;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,66 @@
+// "lm": Levenberg–Marquardt on the residual form of the objective, r = (vec(R − R_e),
+// √λ(P − P_e)) with f = ‖r‖² (eq. 22), written for the small, zero-residual problems IK poses:
+// one forward kinematics per iteration, fixed-capacity matrices, no heap.
+//
+// Not from the paper. It is here because a Gauss–Newton model of f, damped, is what converges
+// fastest from a nearby seed (quadratically, since f = 0 at a reachable target), and because a
+// solver that is fast at *failing* is what makes random restarts cheap: an attempt that stops
+// making progress ends as local_minimum after a few iterations instead of running to the
+// iteration limit, and the Solver moves on to the next seed.
+//
+// One iteration = one trial step: solve (JᵀJ + μD)δ = −Jᵀr, project Θ + δ into the limits,
+// evaluate f there; accept when f decreases (μ shrinks by Nielsen's rule), else grow μ and try
+// again from the same Θ. D weighs revolute joints by 1 and prismatic ones by 1/L², so μ has one
+// meaning in any length unit. Joints held at a limit by the gradient are taken out of the step
+// (an active set), so the remaining joints still get a full Gauss–Newton step.
+#pragma once
+
+#include <Eigen/Cholesky>
+
+#include "fixed_capacity.hpp"
+#include "screwik/backend.hpp"
+#include "screwik/objective.hpp"
+#include "screwik/workspace.hpp"
+
+namespace screwik::niccd {
+
+struct LevenbergMarquardtParameters {
+  // μ₀ = initial_damping · max_i (JᵀJ)_ii / D_ii at the seed.
+  double initial_damping = 1e-3;
+  // Stop with local_minimum after this many consecutive iterations that lower f by less than
+  // `stall_decrease` (relative; 0 iterations: never), or when μ reaches
+  // max_damping · max_i (JᵀJ)_ii / D_ii. Neither when both tolerances are 0: then it runs to the
+  // iteration limit, as every backend does.
+  int stall_iterations = 8;
+  double stall_decrease = 0.01;
+  double max_damping = 1e10;
+};
+
+class LevenbergMarquardtWorkspace final : public BackendWorkspace {
+ public:
+  explicit LevenbergMarquardtWorkspace(const Robot& robot);
+
+  Workspace kinematics;
+  DofVector q, q_trial, step, gradient, rhs, damping;  // gradient: Jᵀr (half of ∇f)
+  Eigen::Matrix<bool, Eigen::Dynamic, 1, 0, kMaxNativeDof, 1> held;  // at a limit, kept there
+  Vector12d residual;
+  Eigen::Matrix<double, 12, Eigen::Dynamic, 0, 12, kMaxNativeDof> jacobian;
+  DofMatrix normal, system;  // JᵀJ, and JᵀJ + μD with the held joints removed
+  Eigen::LLT<DofMatrix> cholesky;
+};
+
+class LevenbergMarquardtBackend final : public Backend {
+ public:
+  std::string name() const override { return "lm"; }
+  std::string description() const override;
+  void check_robot(const Robot& robot) const override;
+  void check_settings(const std::map<std::string, std::string>& settings) const override;
+  std::unique_ptr<BackendWorkspace> make_workspace(const Robot& robot) const override;
+  void solve(const Objective& objective, const Eigen::VectorXd& seed, const SolveOptions& options,
+             BackendWorkspace& workspace, SolveResult& result) const override;
+
+ private:
+  LevenbergMarquardtParameters parse(const std::map<std::string, std::string>& settings) const;
+};
+
+}  // namespace screwik::niccd
