@@ -87,7 +87,9 @@ const std::vector<MixedChainProblem>& mixed_chain_problems() {
   return problems;
 }
 
-void SolveMixedChains(benchmark::State& state, const std::string& chain) {
+enum class Tolerance { kStandard, kStrict };
+
+void SolveMixedChains(benchmark::State& state, const std::string& chain, Tolerance tolerance) {
   std::optional<Solver> solver;
   try {
     solver.emplace(make_solver(chain));
@@ -97,8 +99,8 @@ void SolveMixedChains(benchmark::State& state, const std::string& chain) {
   }
   const std::vector<MixedChainProblem>& problems = mixed_chain_problems();
   SolverOptions options;
-  options.solve.tol_rot = 1e-5;
-  options.solve.tol_pos = 0.01;  // the chains' lengths are in mm
+  const bool strict = tolerance == Tolerance::kStrict;
+  options.solve.tol_rot = strict ? 1e-9 : 1e-5;
   options.solve.time_budget_ms = 5.0;
   options.max_restarts = 1000;
   SolveResult result;
@@ -107,6 +109,8 @@ void SolveMixedChains(benchmark::State& state, const std::string& chain) {
   for (auto _ : state) {
     const MixedChainProblem& problem = problems[k++ % problems.size()];
     const Objective objective(problem.robot, problem.target);
+    // Standard: 0.01 mm, the chains' lengths being in mm. Strict: 1e-9·L.
+    options.solve.tol_pos = strict ? 1e-9 * problem.robot.length_scale() : 0.01;
     const auto workspace = solver->make_workspace(problem.robot);
     const Eigen::VectorXd seed = problem.robot.nominal_configuration();
     const auto start = std::chrono::steady_clock::now();
@@ -120,15 +124,17 @@ void SolveMixedChains(benchmark::State& state, const std::string& chain) {
   state.counters["restarts"] = benchmark::Counter(restarts / static_cast<double>(k));
 }
 
-#define SCREWIK_MIXED_CHAINS(label, chain)          \
-  BENCHMARK_CAPTURE(SolveMixedChains, label, chain) \
-      ->UseManualTime()                             \
-      ->Iterations(kMixedChains)                    \
+#define SCREWIK_MIXED_CHAINS(label, chain, tolerance)          \
+  BENCHMARK_CAPTURE(SolveMixedChains, label, chain, tolerance) \
+      ->UseManualTime()                                        \
+      ->Iterations(kMixedChains)                               \
       ->Unit(benchmark::kMicrosecond)
-SCREWIK_MIXED_CHAINS(lm, "lm");
-SCREWIK_MIXED_CHAINS(niccd_nr, "niccd+nr");
-SCREWIK_MIXED_CHAINS(nlopt_lbfgs, "nlopt-lbfgs");
-SCREWIK_MIXED_CHAINS(ceres_lm, "ceres-lm");
+SCREWIK_MIXED_CHAINS(lm, "lm", Tolerance::kStandard);
+SCREWIK_MIXED_CHAINS(niccd_nr, "niccd+nr", Tolerance::kStandard);
+SCREWIK_MIXED_CHAINS(nlopt_lbfgs, "nlopt-lbfgs", Tolerance::kStandard);
+SCREWIK_MIXED_CHAINS(ceres_lm, "ceres-lm", Tolerance::kStandard);
+SCREWIK_MIXED_CHAINS(lm_strict, "lm", Tolerance::kStrict);
+SCREWIK_MIXED_CHAINS(niccd_nr_strict, "niccd+nr", Tolerance::kStrict);
 
 }  // namespace
 }  // namespace screwik
