@@ -167,7 +167,8 @@ void LevenbergMarquardtBackend::solve(const Objective& given, const Eigen::Vecto
       // μ ≤ f (Sugihara's damping, IEEE T-RO 2011): as f → 0 the step becomes Gauss–Newton's,
       // whose convergence is quadratic on a zero-residual problem; Nielsen's rule alone shrinks μ
       // only threefold per step, which leaves a near-singular JᵀJ damped for several iterations.
-      mu = std::min(mu, f_trial);
+      // The floor keeps JᵀJ + μD positive definite at f = 0.
+      mu = std::max(std::min(mu, f_trial), 1e-15 * curvature);
       nu = 2.0;
       stalled = f - f_trial < parameters.stall_decrease * f ? stalled + 1 : 0;
       ws.q = ws.q_trial;

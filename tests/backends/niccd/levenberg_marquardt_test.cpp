@@ -92,6 +92,15 @@ TEST(LevenbergMarquardt, RunsToTheIterationLimitWhenBothTolerancesAreZero) {
       make_backend("lm")->solve(Objective(robot, far), robot.nominal_configuration(), options);
   EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.brief_report();
   EXPECT_EQ(result.iterations, 300);
+
+  // From the exact solution f = 0 and JᵀJ may be singular: the solve stays there, finite.
+  const Eigen::VectorXd goal = robot.nominal_configuration().array() + 0.3;
+  const SolveResult at_goal =
+      make_backend("lm")->solve(Objective(robot, forward_kinematics(robot, goal)), goal, options);
+  EXPECT_EQ(at_goal.status, SolveStatus::kIterationLimit) << at_goal.brief_report();
+  ASSERT_TRUE(at_goal.q.allFinite());
+  EXPECT_LT(at_goal.err_rot, 1e-12);
+  EXPECT_LT(at_goal.err_pos, 1e-9);
 }
 
 TEST(LevenbergMarquardt, RejectsMalformedSettings) {
