@@ -17,7 +17,6 @@ LevenbergMarquardtWorkspace::LevenbergMarquardtWorkspace(const Robot& robot)
       gradient(robot.dof()),
       rhs(robot.dof()),
       damping(robot.dof()),
-      held(robot.dof()),
       jacobian(12, robot.dof()),
       normal(robot.dof(), robot.dof()),
       system(robot.dof(), robot.dof()),
@@ -135,8 +134,7 @@ void LevenbergMarquardtBackend::solve(const Objective& given, const Eigen::Vecto
     ws.system.diagonal() += mu * ws.damping;
     ws.rhs = -ws.gradient;
     for (int i = 0; i < n; ++i) {
-      ws.held[i] = held_at_limit(robot.joint(i), ws.q[i], ws.gradient[i]);
-      if (!ws.held[i]) continue;
+      if (!held_at_limit(robot.joint(i), ws.q[i], ws.gradient[i])) continue;
       ws.system.row(i).setZero();
       ws.system.col(i).setZero();
       ws.system(i, i) = 1.0;

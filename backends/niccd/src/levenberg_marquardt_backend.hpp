@@ -42,7 +42,6 @@ class LevenbergMarquardtWorkspace final : public BackendWorkspace {
 
   Workspace kinematics;
   DofVector q, q_trial, step, gradient, rhs, damping;  // gradient: Jᵀr (half of ∇f)
-  Eigen::Matrix<bool, Eigen::Dynamic, 1, 0, kMaxNativeDof, 1> held;  // at a limit, kept there
   Vector12d residual;
   Eigen::Matrix<double, 12, Eigen::Dynamic, 0, 12, kMaxNativeDof> jacobian;
   DofMatrix normal, system;  // JᵀJ, and JᵀJ + μD with the held joints removed

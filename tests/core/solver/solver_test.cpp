@@ -170,6 +170,29 @@ TEST(Solver, RandomMixedChainsAreSolvedWithRestartsAndAFallback) {
   EXPECT_GE(solved, 99) << failures;
 }
 
+TEST(Solver, LmWithRestartsSolvesRandomMixedChainsWithLimits) {
+  // The default solver on issue 4's chains (5–8 mixed joints, limits, nominal seed), at the strict
+  // tolerance, with the restart count as the only bound, so the outcome is deterministic.
+  // Observed: 300 of 300, a mean of about 0.5 restarts (tests/benchmarks: SolveMixedChains).
+  std::mt19937_64 rng(31);
+  const Solver solver = make_solver("lm");
+  SolverOptions options;
+  options.max_restarts = 50;
+  int solved = 0;
+  std::string failures;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Robot robot = test::random_chain(rng, {.min_dof = 5, .max_dof = 8});
+    const Eigen::Matrix4d target =
+        forward_kinematics(robot, test::random_configuration(robot, rng));
+    const SolveResult result =
+        solver.solve(Objective(robot, target), robot.nominal_configuration(), options);
+    const bool ok = result.converged() && reached(robot, target, result, options.solve);
+    solved += ok;
+    if (!ok) failures += "trial " + std::to_string(trial) + ": " + result.brief_report() + "\n";
+  }
+  EXPECT_EQ(solved, 300) << failures;
+}
+
 TEST(Solver, ConcurrentSolvesMatchSerialOnes) {
   const Robot robot = builtin_robot("wam7r");
   const Solver solver = make_solver("nr+niccd");
