@@ -39,6 +39,10 @@ const char* to_string(StepKind step) {
       return "rescaled_iccd";
     case StepKind::kJacobianPseudoinverse:
       return "jacobian_pinv";
+    case StepKind::kDampedGaussNewton:
+      return "damped_gauss_newton";
+    case StepKind::kRejected:
+      return "rejected";
     case StepKind::kOther:
       return "other";
   }

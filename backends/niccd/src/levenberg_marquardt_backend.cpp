@@ -173,7 +173,7 @@ void LevenbergMarquardtBackend::solve(const Objective& given, const Eigen::Vecto
       f = f_trial;
       error = objective.pose_error(ws.kinematics);
       linearise(objective, ws);
-      monitor.record(iterations, f, error, StepKind::kOther);
+      monitor.record(iterations, f, error, StepKind::kDampedGaussNewton);
       if (monitor.converged(error)) {
         status = SolveStatus::kConverged;
       } else if (may_stop_early && parameters.stall_iterations > 0 &&
@@ -184,7 +184,7 @@ void LevenbergMarquardtBackend::solve(const Objective& given, const Eigen::Vecto
     } else {
       mu = std::min(mu * nu, max_mu);
       nu = std::min(2.0 * nu, 1e6);
-      monitor.record(iterations, f, error, StepKind::kOther);
+      monitor.record(iterations, f, error, StepKind::kRejected);
       if (may_stop_early && mu == max_mu) {
         status = SolveStatus::kLocalMinimum;
         message = "no progress: no step lowers f (a local minimum of f)";

@@ -23,8 +23,20 @@ enum class SolveStatus { kConverged, kIterationLimit, kTimeLimit, kLocalMinimum,
 const char* to_string(SolveStatus status);
 
 // Which kind of step an iteration took (for the paper's Figure 9 and the traces).
-enum class StepKind { kNone, kNewton, kIccd, kCcd, kRescaledIccd, kJacobianPseudoinverse, kOther };
-// "none", "newton", "iccd", "ccd", "rescaled_iccd", "jacobian_pinv", "other".
+// kDampedGaussNewton is lm's accepted step; kRejected a trial step that did not lower f (Θ kept).
+enum class StepKind {
+  kNone,
+  kNewton,
+  kIccd,
+  kCcd,
+  kRescaledIccd,
+  kJacobianPseudoinverse,
+  kDampedGaussNewton,
+  kRejected,
+  kOther
+};
+// "none", "newton", "iccd", "ccd", "rescaled_iccd", "jacobian_pinv", "damped_gauss_newton",
+// "rejected", "other".
 const char* to_string(StepKind step);
 
 struct TraceEntry {

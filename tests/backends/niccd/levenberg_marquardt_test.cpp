@@ -103,6 +103,35 @@ TEST(LevenbergMarquardt, RunsToTheIterationLimitWhenBothTolerancesAreZero) {
   EXPECT_LT(at_goal.err_pos, 1e-9);
 }
 
+// lm is a descent method: a trial step that does not lower f is rejected and Θ kept, so f never
+// rises along the trace, and each entry says which of the two happened.
+TEST(LevenbergMarquardt, TraceIsMonotoneAndTellsAcceptedFromRejectedSteps) {
+  const Robot robot = builtin_robot("ur5");
+  std::mt19937_64 rng(3);
+  int rejected = 0;
+  for (int k = 0; k < 20; ++k) {
+    const Objective objective(robot,
+                              forward_kinematics(robot, test::random_configuration(robot, rng)));
+    SolveOptions options;
+    options.record_trace = true;
+    const SolveResult result =
+        make_backend("lm")->solve(objective, test::random_configuration(robot, rng), options);
+    ASSERT_EQ(result.trace.size(), static_cast<std::size_t>(result.iterations) + 1);
+    for (std::size_t i = 1; i < result.trace.size(); ++i) {
+      const TraceEntry& before = result.trace[i - 1];
+      const TraceEntry& entry = result.trace[i];
+      if (entry.step == StepKind::kRejected) {
+        EXPECT_EQ(entry.f, before.f);
+        ++rejected;
+      } else {
+        EXPECT_EQ(entry.step, StepKind::kDampedGaussNewton);
+        EXPECT_LT(entry.f, before.f);
+      }
+    }
+  }
+  EXPECT_GT(rejected, 0);  // random seeds on UR5 always meet some: the test sees both kinds
+}
+
 TEST(LevenbergMarquardt, RejectsMalformedSettings) {
   const auto backend = make_backend("lm");
   EXPECT_NO_THROW(backend->check_settings({{"initial_damping", "0.1"},
