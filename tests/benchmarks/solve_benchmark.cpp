@@ -133,6 +133,7 @@ SCREWIK_MIXED_CHAINS(lm, "lm", Tolerance::kStandard);
 SCREWIK_MIXED_CHAINS(niccd_nr, "niccd+nr", Tolerance::kStandard);
 SCREWIK_MIXED_CHAINS(nlopt_lbfgs, "nlopt-lbfgs", Tolerance::kStandard);
 SCREWIK_MIXED_CHAINS(ceres_lm, "ceres-lm", Tolerance::kStandard);
+SCREWIK_MIXED_CHAINS(kdl_nr_jl, "kdl-nr-jl", Tolerance::kStandard);  // the peer
 SCREWIK_MIXED_CHAINS(lm_strict, "lm", Tolerance::kStrict);
 SCREWIK_MIXED_CHAINS(niccd_nr_strict, "niccd+nr", Tolerance::kStrict);
 
