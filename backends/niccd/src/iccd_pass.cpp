@@ -29,7 +29,7 @@ void iccd_update_group(const Objective& objective, const IccdParameters& paramet
     auto H = ws.hessian.topLeftCorner(size, size);
     objective.gradient(kin, g, first);
     objective.hessian(kin, H, first);
-    newton_step(H, g, parameters.newton, ws.newton_solvers, ws.group_candidates);
+    newton_step(robot, q, first, H, g, parameters.newton, ws.newton_solvers, ws.group_candidates);
     const double f_newton = take_newton_step(objective, q, f, ws.group_candidates, first,
                                              parameters.newton, ws.group_newton, kin);
 

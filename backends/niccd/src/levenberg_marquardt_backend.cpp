@@ -73,12 +73,6 @@ void linearise(const Objective& objective, LevenbergMarquardtWorkspace& ws) {
   ws.gradient.noalias() = ws.jacobian.transpose().lazyProduct(ws.residual);
 }
 
-// A limited joint sitting on a limit that the descent direction −Jᵀr pushes it through.
-bool held_at_limit(const Joint& joint, double q, double gradient) {
-  if (!joint.has_limits) return false;
-  return (q <= joint.lower && gradient > 0.0) || (q >= joint.upper && gradient < 0.0);
-}
-
 }  // namespace
 
 void LevenbergMarquardtBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
@@ -134,7 +128,8 @@ void LevenbergMarquardtBackend::solve(const Objective& given, const Eigen::Vecto
     ws.system.diagonal() += mu * ws.damping;
     ws.rhs = -ws.gradient;
     for (int i = 0; i < n; ++i) {
-      if (!held_at_limit(robot.joint(i), ws.q[i], ws.gradient[i])) continue;
+      // On a limit that the descent direction −Jᵀr pushes it through.
+      if (!leaves_limits(robot.joint(i), ws.q[i], -ws.gradient[i])) continue;
       ws.system.row(i).setZero();
       ws.system.col(i).setZero();
       ws.system(i, i) = 1.0;

@@ -1,13 +1,15 @@
 #include "newton_step.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace screwik::niccd {
+namespace {
 
-void newton_step(const Eigen::Ref<const Eigen::MatrixXd>& H,
-                 const Eigen::Ref<const Eigen::VectorXd>& g, NewtonMode mode,
-                 NewtonSolvers& solvers, NewtonCandidates& out) {
+// The candidates of NewtonCandidates for the system H·step = −g.
+void compute_candidates(const DofMatrix& H, const DofVector& g, NewtonMode mode,
+                        NewtonSolvers& solvers, NewtonCandidates& out) {
   if (mode == NewtonMode::kSafeguarded) {
     solvers.cholesky.compute(H);
     if (solvers.cholesky.info() == Eigen::Success && solvers.cholesky.rcond() > 1e-8) {
@@ -53,8 +55,6 @@ void newton_step(const Eigen::Ref<const Eigen::MatrixXd>& H,
   }
 }
 
-namespace {
-
 // Backtracks from α = 1 (kPseudoinverse: takes α = 1); returns whether f went below f_q.
 bool backtrack(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& q, double f_q,
                const Eigen::Ref<const Eigen::VectorXd>& step, int first, NewtonMode mode,
@@ -72,6 +72,65 @@ bool backtrack(const Objective& objective, const Eigen::Ref<const Eigen::VectorX
 }
 
 }  // namespace
+
+bool leaves_limits(const Joint& joint, double q, double direction) {
+  if (!joint.has_limits) return false;
+  return (q <= joint.lower && direction < 0.0) || (q >= joint.upper && direction > 0.0);
+}
+
+void newton_step(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, int first,
+                 const Eigen::Ref<const Eigen::MatrixXd>& H,
+                 const Eigen::Ref<const Eigen::VectorXd>& g, NewtonMode mode,
+                 NewtonSolvers& solvers, NewtonCandidates& out) {
+  // The system A = DHD, b = Dg in the joint variables divided by D (D = L for prismatic joints,
+  // 1 for revolute ones; kPseudoinverse: D = 1 and no joint held, eq. 10 as printed).
+  DofMatrix& A = solvers.system;
+  DofVector& b = solvers.rhs;
+  DofVector& scale = solvers.scale;
+  const Eigen::Index n = g.size();
+  const bool safeguarded = mode == NewtonMode::kSafeguarded;
+  scale.resize(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const bool prismatic = robot.joint(first + static_cast<int>(k)).is_prismatic();
+    scale[k] = safeguarded && prismatic ? robot.length_scale() : 1.0;
+  }
+  A.noalias() = scale.asDiagonal() * H * scale.asDiagonal();
+  b.noalias() = scale.asDiagonal() * g;
+  // A held joint gets the row of the identity and b = 0: its step is 0 and the others' step
+  // solves the free joints' block alone. Held are the joints on a limit that −g pushes out, then
+  // those that the step itself pushes out (the coupling can do that against the gradient); each
+  // round holds one joint more, so there are at most n + 1.
+  std::array<bool, kMaxNativeDof> held{};
+  const auto hold = [&](Eigen::Index k) {
+    held[static_cast<std::size_t>(k)] = true;
+    A.row(k).setZero();
+    A.col(k).setZero();
+    A(k, k) = 1.0;
+    b[k] = 0.0;
+  };
+  const auto leaves = [&](Eigen::Index k, double direction) {
+    const int joint = first + static_cast<int>(k);
+    return safeguarded && !held[static_cast<std::size_t>(k)] &&
+           leaves_limits(robot.joint(joint), q[joint], direction);
+  };
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (leaves(k, -g[k])) hold(k);
+  }
+  bool held_more = true;
+  while (held_more) {
+    compute_candidates(A, b, mode, solvers, out);
+    held_more = false;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (!leaves(k, out.step[k])) continue;
+      hold(k);
+      held_more = true;
+    }
+  }
+  out.step.array() *= scale.array();
+  if (!safeguarded) return;
+  out.descent.array() *= scale.array();
+  if (out.negative_curvature) out.curvature.array() *= scale.array();
+}
 
 double take_newton_step(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& q,
                         double f_q, const NewtonCandidates& candidates, int first, NewtonMode mode,

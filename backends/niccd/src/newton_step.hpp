@@ -19,7 +19,19 @@ enum class NewtonMode {
   // instead of dropped, which is always a descent direction; then a unit step along the most
   // negative curvature (eq. 10 and coordinate descent both stop at saddles of f). Equal to
   // eq. 10 where H is positive definite and the full step lowers f, so the quadratic convergence
-  // near a solution is kept.
+  // near a solution is kept. Two more departures, measured on 300 random 5–8-joint mixed chains
+  // with limits (tests/support/random_robots.hpp, std::mt19937_64(31)), one 100-iteration NICCD
+  // run each from the nominal seed, tol_rot 1e-5, tol_pos 0.01 mm: 194 converged without either,
+  // 201 with the first alone, 207 with the second alone, 221 with both; the failures that ended
+  // where the projected gradient (L-scaled) is above 1e-6, i.e. still creeping, went from 65 to 0.
+  //  - H and g are taken in L-scaled joint units (prismatic joints divided by L), so that the
+  //    relative cut-offs above mean the same whatever the length unit: in mm the prismatic
+  //    curvatures (2λ ≈ 1e-6 on the diagonal, less in H's smallest eigenvalues) fell under
+  //    1e-8·max|λ|, their steps were dropped as "null space", and NICCD crept on by ICCD passes.
+  //  - Joints on a limit that −g, or the step itself, pushes out leave the system: the projected
+  //    Newton step (Bertsekas, SIAM J. Control Optim. 20(2), 1982). Solved for with the others
+  //    and clamped afterwards, they leave the free joints a coupled step that barely moves them
+  //    (on one chain f fell by 5e-5 relative per iteration, from 3.9e-4, for 90 iterations).
   kSafeguarded,
 };
 
@@ -28,22 +40,30 @@ struct NewtonCandidates {
   DofVector step;     // eq. 10 (kPseudoinverse) or −V|Λ|⁺Vᵀg (kSafeguarded)
   DofVector descent;  // kSafeguarded: −V·diag(1/max(|λ|, 1e-8·max|λ|))·Vᵀg, always downhill
   DofVector curvature;  // kSafeguarded: the most negative curvature direction, oriented downhill
-  bool positive_definite = false;   // every eigenvalue of H above 1e-12·max|λ|
+  bool positive_definite = false;   // every eigenvalue of the system above 1e-12·max|λ|
   bool negative_curvature = false;  // `curvature` holds a direction
 };
 
-// The factorisations newton_step reuses from call to call.
+// The factorisations and the scaled system newton_step reuses from call to call.
 struct NewtonSolvers {
-  explicit NewtonSolvers(int dof) : eigen(dof), cholesky(dof) {}
+  explicit NewtonSolvers(int dof)
+      : eigen(dof), cholesky(dof), system(dof, dof), rhs(dof), scale(dof) {}
   Eigen::SelfAdjointEigenSolver<DofMatrix> eigen;
   Eigen::LLT<DofMatrix> cholesky;
+  DofMatrix system;
+  DofVector rhs, scale;
 };
 
-// Fills `out` from H and g. In kSafeguarded mode a well-conditioned positive definite H
-// (Cholesky succeeds with reciprocal condition above 1e-8) takes the Newton step straight from
-// its Cholesky factor, which is what the eigen-decomposition would give, at a tenth of the cost.
-// Allocation-free.
-void newton_step(const Eigen::Ref<const Eigen::MatrixXd>& H,
+// Whether a move along `direction` from q takes the joint out of its limits (q sits on one).
+bool leaves_limits(const Joint& joint, double q, double direction);
+
+// Fills `out` from H and g, the Hessian and gradient of f for joints [first, first + g.size())
+// at q (the whole configuration). In kSafeguarded mode a well-conditioned positive definite
+// system (Cholesky succeeds with reciprocal condition above 1e-8) takes the Newton step straight
+// from its Cholesky factor, which is what the eigen-decomposition would give, at a tenth of the
+// cost; the system is scaled and rid of held joints first (see NewtonMode). Allocation-free.
+void newton_step(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q, int first,
+                 const Eigen::Ref<const Eigen::MatrixXd>& H,
                  const Eigen::Ref<const Eigen::VectorXd>& g, NewtonMode mode,
                  NewtonSolvers& solvers, NewtonCandidates& out);
 

@@ -21,7 +21,7 @@ StepKind NiccdBackend::iterate(const Objective& objective, const NativeParameter
   objective.gradient(kin, ws.gradient);
   objective.hessian(kin, ws.hessian);
   const NewtonMode mode = parameters.iccd.newton;
-  newton_step(ws.hessian, ws.gradient, mode, ws.newton_solvers, ws.newton);
+  newton_step(robot, ws.q, 0, ws.hessian, ws.gradient, mode, ws.newton_solvers, ws.newton);
   const double f_newton =
       take_newton_step(objective, ws.q, f, ws.newton, 0, mode, ws.q_newton, kin);
 

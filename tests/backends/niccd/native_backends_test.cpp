@@ -1,6 +1,7 @@
 // The native backends behind the Backend interface: input checks, limits, budgets, threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <thread>
@@ -107,8 +108,9 @@ TEST(NativeBackends, ReturnedConfigurationsAreWithinLimitsAndContinuousJointsWra
 TEST(NativeBackends, NiccdSolvesRandomMixedChainsAboutAsOftenAsNewtonRaphson) {
   // Random 6–8 joint chains (parallel revolute runs, non-perpendicular prismatic runs, random
   // axes) from random seeds, 100 iterations, default tolerances; every result checked by FK.
-  // Measured on 200 chains: NICCD 137, NR 131. Single seeds fail often on such chains: the
-  // Solver's restarts are what make them reliable (tests/core/solver).
+  // Measured on 200 chains: NICCD 154, NR 131 (NICCD 137 before its Newton steps were taken in
+  // L-scaled units). Single seeds fail often on such chains: the Solver's restarts are what make
+  // them reliable (tests/core/solver).
   std::mt19937_64 rng(7);
   int niccd = 0, nr = 0;
   for (int trial = 0; trial < 200; ++trial) {
@@ -125,7 +127,52 @@ TEST(NativeBackends, NiccdSolvesRandomMixedChainsAboutAsOftenAsNewtonRaphson) {
     }
   }
   EXPECT_GE(niccd, nr - 5) << "niccd " << niccd << ", nr " << nr << " of 200";
-  EXPECT_GE(niccd, 120);
+  EXPECT_GE(niccd, 145);
+}
+
+// ‖∇f‖ projected on the feasible directions at q (a joint on a limit keeps only the component
+// whose descent −∂f/∂θᵢ points into the limits), prismatic components multiplied by L so that
+// it does not depend on the length unit.
+double projected_gradient_norm(const Objective& objective, const Eigen::VectorXd& q) {
+  const Robot& robot = objective.robot();
+  Workspace ws(robot);
+  Eigen::VectorXd g(robot.dof());
+  objective.value_and_gradient(q, ws, g);
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Joint& joint = robot.joint(i);
+    if (joint.is_prismatic()) g[i] *= robot.length_scale();
+    if (joint.has_limits && q[i] <= joint.lower) g[i] = std::min(g[i], 0.0);
+    if (joint.has_limits && q[i] >= joint.upper) g[i] = std::max(g[i], 0.0);
+  }
+  return g.norm();
+}
+
+TEST(NativeBackends, NiccdStopsOnlyWhereTheProjectedGradientVanishesOnRandomLimitedChains) {
+  // Random 5–8-joint chains with limits, mixed revolute and prismatic, from the nominal seed,
+  // 100 iterations at the standard tolerance: a run that fails must have reached a stationary
+  // point of f within the limits (one the λ-rescaling escape could not leave), not be creeping.
+  // Measured on these 300 chains: 221 converge; of the rest, the largest projected gradient is
+  // 5e-9. Before Newton steps left out the joints held at a limit and were taken in L-scaled
+  // units, 194 converged and 65 failures ended with a projected gradient above 1e-6 (up to 0.08).
+  std::mt19937_64 rng(31);
+  int converged = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Robot robot = test::random_chain(rng, {.min_dof = 5, .max_dof = 8});
+    const Objective objective(robot,
+                              forward_kinematics(robot, test::random_configuration(robot, rng)));
+    SolveOptions options;
+    options.tol_rot = 1e-5;
+    options.tol_pos = 0.01;
+    const SolveResult result =
+        make_backend("niccd")->solve(objective, robot.nominal_configuration(), options);
+    if (result.converged()) {
+      ++converged;
+      continue;
+    }
+    EXPECT_LT(projected_gradient_norm(objective, result.q), 1e-6)
+        << "trial " << trial << ", f = " << result.f;
+  }
+  EXPECT_GE(converged, 210);
 }
 
 TEST(NativeBackends, TimeBudgetAndIterationLimitAreHonoured) {
