@@ -9,8 +9,8 @@
 // iteration limit, and the Solver moves on to the next seed.
 //
 // One iteration = one trial step: solve (JᵀJ + μD)δ = −Jᵀr, project Θ + δ into the limits,
-// evaluate f there; accept when f decreases (μ shrinks by Nielsen's rule), else grow μ and try
-// again from the same Θ. D weighs revolute joints by 1 and prismatic ones by 1/L², so μ has one
+// evaluate f there; accept when f decreases (μ shrinks by Nielsen's rule, and stays ≤ f so the
+// last steps are Gauss–Newton's), else grow μ and try again from the same Θ. D weighs revolute joints by 1 and prismatic ones by 1/L², so μ has one
 // meaning in any length unit. Joints held at a limit by the gradient are taken out of the step
 // (an active set), so the remaining joints still get a full Gauss–Newton step.
 #pragma once
