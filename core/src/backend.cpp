@@ -37,6 +37,8 @@ const char* to_string(StepKind step) {
       return "ccd";
     case StepKind::kRescaledIccd:
       return "rescaled_iccd";
+    case StepKind::kHalfTurn:
+      return "half_turn";
     case StepKind::kJacobianPseudoinverse:
       return "jacobian_pinv";
     case StepKind::kDampedGaussNewton:

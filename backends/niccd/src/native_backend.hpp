@@ -3,6 +3,8 @@
 // returning the best iterate). Each backend supplies one outer iteration.
 #pragma once
 
+#include <limits>
+
 #include "iccd_pass.hpp"
 #include "native_workspace.hpp"
 #include "screwik/backend.hpp"
@@ -23,10 +25,14 @@ struct NativeParameters {
   double rescale_factor = 1000.0;
 };
 
-// State carried from one outer iteration to the next (NICCD's t and flag₁).
+// State carried from one outer iteration to the next (NICCD's t, flag₁ and its escape history).
 struct IterationState {
   double t = 1.0;
-  bool newton_allowed = true;             // flag₁ of Algorithm 2
+  bool newton_allowed = true;  // flag₁ of Algorithm 2
+  // f where the last rescaled ICCD pass landed (NaN: none since the last half-turn), and how
+  // many half-turns NICCD has made in place of a rescaled pass that landed there again.
+  double f_last_escape = std::numeric_limits<double>::quiet_NaN();
+  int half_turns = 0;
   const SolveMonitor* monitor = nullptr;  // its eq-77 test is Algorithm 2's line 18
 };
 

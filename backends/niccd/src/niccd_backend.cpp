@@ -1,3 +1,9 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
 #include "native_backends.hpp"
 #include "newton_step.hpp"
 #include "screwik/product_of_exponentials.hpp"
@@ -6,8 +12,32 @@ namespace screwik::niccd {
 
 std::string NiccdBackend::description() const {
   return "Newton + improved CCD (paper Algorithm 2) with the lambda-rescaling escape from "
-         "local minima";
+         "local minima, and a half-turn of one joint where rescaling no longer moves";
 }
+
+namespace {
+
+// Turns ws.q_iccd's revolute joint of rank `rank` (modulo their number) in decreasing
+// |∂f/∂θᵢ| of `objective` by π, then projects it into the limits.
+void half_turn(const Robot& robot, const Objective& objective, int rank, NativeWorkspace& ws) {
+  forward_kinematics(robot, ws.q_iccd, ws.kinematics);
+  objective.gradient(ws.kinematics, ws.gradient);
+  std::array<int, kMaxNativeDof> joints;
+  int revolute = 0;
+  for (int i = 0; i < robot.dof(); ++i) {
+    if (!robot.joint(i).is_prismatic()) joints[revolute++] = i;
+  }
+  if (revolute == 0) return;
+  const auto end = joints.begin() + revolute;
+  const auto chosen = joints.begin() + rank % revolute;
+  std::nth_element(joints.begin(), chosen, end, [&](int a, int b) {
+    return std::abs(ws.gradient[a]) > std::abs(ws.gradient[b]);
+  });
+  ws.q_iccd[*chosen] += std::numbers::pi;
+  project_to_limits(robot, ws.q_iccd);
+}
+
+}  // namespace
 
 // One pass of Algorithm 2, lines 3–34. Line 18's test on f is the eq-77 test of the outer loop;
 // here, when that test fails, lines 19–34 decide the next step.
@@ -59,11 +89,30 @@ StepKind NiccdBackend::iterate(const Objective& objective, const NativeParameter
         const double position = objective.lambda() * objective.position_error_sq(kin);
         state.t = rotation < position ? state.t * parameters.rescale_factor
                                       : state.t / parameters.rescale_factor;
+        const Objective rescaled = objective.with_lambda(state.t * objective.lambda());
         ws.q_iccd = *next;
-        iccd_pass(objective.with_lambda(state.t * objective.lambda()), parameters.iccd, ws.q_iccd,
-                  ws);
-        next = &ws.q_iccd;
+        iccd_pass(rescaled, parameters.iccd, ws.q_iccd, ws);
+        // Once t has grown so far that the pass minimises one error alone, a larger t lands on
+        // the same point and Newton returns to the same minimum: on random limited chains every
+        // failure looped so until the iteration limit. When the pass lands where the previous
+        // one did (f within a relative 1e-6), turn one revolute joint by π instead, taking in
+        // turn the joints with the largest |∂f_t/∂θᵢ| (where rotation and position pull
+        // hardest against each other: at a stationary point of f, ∇f_t = (t − 1)λ∇PErr).
+        // 300 random 5–8-joint limited chains, single runs: 221 → 279 converged; Simulation III
+        // UR5 96.0 → 96.4 %. (A random joint did as well. Stopping at the loop instead, for the
+        // Solver's restarts to take over, left single runs at 221 and, with 10 restarts, cost
+        // niccd+nr 44 % more iterations.)
+        const double f_escape = objective.value(ws.q_iccd, kin);
         step = StepKind::kRescaledIccd;
+        if (std::abs(f_escape - state.f_last_escape) <= 1e-6 * f_escape) {
+          ws.q_iccd = *next;
+          half_turn(robot, rescaled, state.half_turns++, ws);
+          state.f_last_escape = std::numeric_limits<double>::quiet_NaN();
+          step = StepKind::kHalfTurn;
+        } else {
+          state.f_last_escape = f_escape;
+        }
+        next = &ws.q_iccd;
       }
     } else {
       state.newton_allowed = true;  // line 33

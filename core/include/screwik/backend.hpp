@@ -23,20 +23,22 @@ enum class SolveStatus { kConverged, kIterationLimit, kTimeLimit, kLocalMinimum,
 const char* to_string(SolveStatus status);
 
 // Which kind of step an iteration took (for the paper's Figure 9 and the traces).
-// kDampedGaussNewton is lm's accepted step; kRejected a trial step that did not lower f (Θ kept).
+// kHalfTurn is NICCD's escape where λ-rescaling no longer moves; kDampedGaussNewton is lm's
+// accepted step; kRejected a trial step that did not lower f (Θ kept).
 enum class StepKind {
   kNone,
   kNewton,
   kIccd,
   kCcd,
   kRescaledIccd,
+  kHalfTurn,
   kJacobianPseudoinverse,
   kDampedGaussNewton,
   kRejected,
   kOther
 };
-// "none", "newton", "iccd", "ccd", "rescaled_iccd", "jacobian_pinv", "damped_gauss_newton",
-// "rejected", "other".
+// "none", "newton", "iccd", "ccd", "rescaled_iccd", "half_turn", "jacobian_pinv",
+// "damped_gauss_newton", "rejected", "other".
 const char* to_string(StepKind step);
 
 struct TraceEntry {
