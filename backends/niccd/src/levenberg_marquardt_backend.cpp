@@ -41,12 +41,13 @@ LevenbergMarquardtParameters LevenbergMarquardtBackend::parse(
   p.stall_iterations = s.integer("stall_iterations", p.stall_iterations);
   p.stall_decrease = s.number("stall_decrease", p.stall_decrease);
   p.max_damping = s.number("max_damping", p.max_damping);
-  if (!(p.initial_damping > 0) || !(p.max_damping > p.initial_damping) || p.stall_iterations < 0 ||
-      !(p.stall_decrease >= 0 && p.stall_decrease < 1)) {
-    throw InputError("backend '" + backend +
-                     "': initial_damping must be > 0, max_damping > initial_damping, "
-                     "stall_iterations >= 0 (0: never stall) and stall_decrease in [0, 1)");
-  }
+  const auto require = [&](bool valid, const char* rule) {
+    if (!valid) throw InputError("backend '" + backend + "': setting " + rule);
+  };
+  require(p.initial_damping > 0, "'initial_damping' must be > 0");
+  require(p.max_damping > p.initial_damping, "'max_damping' must be > initial_damping");
+  require(p.stall_iterations >= 0, "'stall_iterations' must be >= 0 (0: never stall)");
+  require(p.stall_decrease >= 0 && p.stall_decrease < 1, "'stall_decrease' must be in [0, 1)");
   return p;
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
@@ -143,6 +144,14 @@ TEST(LevenbergMarquardt, RejectsMalformedSettings) {
   EXPECT_THROW(backend->check_settings({{"stall_iterations", "-1"}}), InputError);
   EXPECT_THROW(backend->check_settings({{"stall_decrease", "1"}}), InputError);
   EXPECT_THROW(backend->check_settings({{"max_damping", "1e-4"}}), InputError);
+  try {
+    backend->check_settings({{"stall_iterations", "-2"}});
+    FAIL() << "accepted stall_iterations = -2";
+  } catch (const InputError& error) {  // names the backend and the setting
+    EXPECT_NE(std::string(error.what()).find("'lm'"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("'stall_iterations'"), std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace
