@@ -107,6 +107,34 @@ TEST_F(SolveCommand, OutputHasEveryFieldAndConvergedAnswersReachTheirTargets) {
   EXPECT_GE(converged, 3) << "the seeded targets should converge";
 }
 
+// Without --backend and --max-restarts: the default chain (lm) with 100 restarts. From the
+// nominal seed one attempt misses about 1 in 9 reachable UR5 targets; the restarts reach all of
+// them, and say so in "restart". Observed on these 40: 40 converged, 5 after restarts (at most 4).
+TEST_F(SolveCommand, DefaultSolverWithItsRestartsReachesEveryReachableTarget) {
+  std::mt19937_64 rng(5);
+  std::vector<Eigen::Matrix4d> poses;
+  json targets = json::array();
+  for (int k = 0; k < 40; ++k) {
+    poses.push_back(forward_kinematics(robot_, random_configuration(robot_, rng)));
+    targets.push_back({{"pose", pose_json(poses.back())}});
+  }
+  const std::filesystem::path file = test_directory() / "unseeded.json";
+  write_file(file, json{{"targets", targets}}.dump());
+  const ProcessResult run = run_screwik({"solve", "--robot", "ur5", "--targets", file.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json doc = json::parse(run.out);
+  EXPECT_EQ(doc.at("backend"), "lm");
+  const json& results = doc.at("results");
+  ASSERT_EQ(results.size(), poses.size());
+  int restarted = 0;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    ASSERT_EQ(results[k].at("status"), "converged") << "target " << k;
+    expect_reaches(results[k], poses[k]);
+    restarted += results[k].at("restart").get<int>() > 0;
+  }
+  EXPECT_GT(restarted, 0) << "no target needed a restart: the test shows nothing";
+}
+
 TEST_F(SolveCommand, TraceAndOutputFileAreWrittenWhenAsked) {
   std::vector<Eigen::Matrix4d> poses;
   const std::filesystem::path out = test_directory() / "out.json";
