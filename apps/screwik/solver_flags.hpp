@@ -15,10 +15,10 @@ namespace screwik::cli {
 
 // The solver used when --backend / --backends is not given: the one place in apps that names it.
 // Chosen by measurement (README.md, "Backends"; standard tolerance, 5 ms budget, restarts): lm,
-// with no fallback, reached 100 % on 1,000 UR5 and WAM7R targets and on 5,000 random 5–8-joint
-// mixed chains with limits, at means of 25, 21 and 28 µs, 2.5–4.5 times faster than the next
-// best (nlopt-lbfgs: 100 %, 100 %, 99.9 %); a fallback after lm (lm+nlopt-lbfgs) only slowed
-// the mixed chains (56 µs), as restarting lm from a new seed is cheaper than a second method.
+// with no fallback, reached 100 % on 1,000 UR5 and WAM7R targets and on 1,000 random 5–8-joint
+// mixed chains with limits, at means of 15.5, 12.2 and 21.0 µs, 3.2–5.7 times faster than the
+// next best (nlopt-lbfgs: 100 %, 100 %, 99.8 %); a fallback after lm (lm+nlopt-lbfgs) only
+// slowed the mixed chains, as restarting lm from a new seed is cheaper than a second method.
 // It is native, so every build has it.
 std::string default_solver_chain();
 
