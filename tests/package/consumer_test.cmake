@@ -7,7 +7,7 @@ foreach(var BUILD_DIR CONSUMER_SOURCE WORK_DIR GENERATOR BUILD_TYPE CXX_COMPILER
 endforeach()
 
 # The backends each library registers (issues 3 and 4).
-set(backends_of_niccd nr ccd iccd niccd)
+set(backends_of_niccd nr ccd iccd niccd lm)
 set(backends_of_ceres ceres-lm ceres-dogleg)
 set(backends_of_nlopt nlopt-lbfgs nlopt-slsqp nlopt-tnewton)
 set(backends_of_kdl kdl-nr-jl kdl-lma)

@@ -14,7 +14,7 @@ int main() {
   Eigen::VectorXd goal(robot.dof());
   goal << 0.4, -0.9, 1.2, 0.3, -0.6, 1.1;
   const screwik::Objective objective(robot, screwik::forward_kinematics(robot, goal));
-  const screwik::Solver solver = screwik::make_solver("niccd");
+  const screwik::Solver solver = screwik::make_solver("lm+niccd");
   const Eigen::VectorXd seed = goal + Eigen::VectorXd::Constant(robot.dof(), 0.2);
   const screwik::SolveResult result = solver.solve(objective, seed);
   std::printf("solve: %s\n", result.brief_report().c_str());
