@@ -172,11 +172,9 @@ void CeresBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
   const Objective objective = objective_with_options(given, options);
   SolveMonitor monitor(objective, options, result);
   if (!monitor.accept_seed_and_lambda(seed)) return;
-  auto* ws = dynamic_cast<CeresWorkspace*>(&workspace);
-  if (ws == nullptr || ws->q.size() != seed.size()) {
-    monitor.reject_workspace(name_);
-    return;
-  }
+  auto* ws = monitor.accept_workspace<CeresWorkspace>(
+      workspace, name_, [&](const CeresWorkspace& own) { return own.q.size() == seed.size(); });
+  if (ws == nullptr) return;
   CeresSettings settings;
   if (!monitor.accept_settings([&] { settings = read_settings(name_, options.settings); })) return;
 

@@ -227,13 +227,13 @@ void KdlBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
   const Objective objective = objective_with_options(given, options);
   SolveMonitor monitor(objective, options, result);
   if (!monitor.accept_seed_and_lambda(seed)) return;
-  auto* ws = dynamic_cast<KdlWorkspace*>(&workspace);
-  const bool right_kind = method_ == Method::kNrJl ? dynamic_cast<NrJlWorkspace*>(ws) != nullptr
-                                                   : dynamic_cast<LmaWorkspace*>(ws) != nullptr;
-  if (!right_kind || ws->q.size() != seed.size()) {
-    monitor.reject_workspace(name_);
-    return;
-  }
+  auto* ws = monitor.accept_workspace<KdlWorkspace>(workspace, name_, [&](const KdlWorkspace& own) {
+    const bool right_kind = method_ == Method::kNrJl
+                                ? dynamic_cast<const NrJlWorkspace*>(&own) != nullptr
+                                : dynamic_cast<const LmaWorkspace*>(&own) != nullptr;
+    return right_kind && own.q.size() == seed.size();
+  });
+  if (ws == nullptr) return;
   int slice_iterations = 0;
   if (!monitor.accept_settings(
           [&] { slice_iterations = read_slice_iterations(name_, options.settings); }))

@@ -84,11 +84,11 @@ void LevenbergMarquardtBackend::solve(const Objective& given, const Eigen::Vecto
   result.backend = name();
   result.restart = 0;
   if (!monitor.accept_seed_and_lambda(seed)) return;
-  auto* lm = dynamic_cast<LevenbergMarquardtWorkspace*>(&workspace);
-  if (lm == nullptr || lm->kinematics.dof() != given.robot().dof()) {
-    monitor.reject_workspace(name());
-    return;
-  }
+  auto* lm = monitor.accept_workspace<LevenbergMarquardtWorkspace>(
+      workspace, name(), [&](const LevenbergMarquardtWorkspace& own) {
+        return own.kinematics.dof() == given.robot().dof();
+      });
+  if (lm == nullptr) return;
   LevenbergMarquardtWorkspace& ws = *lm;
   LevenbergMarquardtParameters parameters;
   if (!monitor.accept_settings([&] { parameters = parse(options.settings); })) return;

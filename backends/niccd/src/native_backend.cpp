@@ -56,11 +56,10 @@ void NativeBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
   result.backend = name();
   result.restart = 0;
   if (!monitor.accept_seed_and_lambda(seed)) return;
-  auto* native = dynamic_cast<NativeWorkspace*>(&workspace);
-  if (native == nullptr || native->kinematics.dof() != given.robot().dof()) {
-    monitor.reject_workspace(name());
-    return;
-  }
+  auto* native = monitor.accept_workspace<NativeWorkspace>(
+      workspace, name(),
+      [&](const NativeWorkspace& own) { return own.kinematics.dof() == given.robot().dof(); });
+  if (native == nullptr) return;
   NativeWorkspace& ws = *native;
   NativeParameters parameters;
   if (!monitor.accept_settings([&] { parameters = parse(options.settings); })) return;

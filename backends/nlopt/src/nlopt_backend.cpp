@@ -163,12 +163,11 @@ void NloptBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
   const Objective objective = objective_with_options(given, options);
   SolveMonitor monitor(objective, options, result);
   if (!monitor.accept_seed_and_lambda(seed)) return;
-  auto* ws = dynamic_cast<NloptWorkspace*>(&workspace);
-  if (ws == nullptr || ws->x.size() != seed.size() ||
-      nlopt_get_algorithm(ws->opt) != algorithm_.id) {
-    monitor.reject_workspace(name_);
-    return;
-  }
+  auto* ws =
+      monitor.accept_workspace<NloptWorkspace>(workspace, name_, [&](const NloptWorkspace& own) {
+        return own.x.size() == seed.size() && nlopt_get_algorithm(own.opt) == algorithm_.id;
+      });
+  if (ws == nullptr) return;
   NloptSettings settings;
   if (!monitor.accept_settings(
           [&] { settings = read_settings(name_, algorithm_, options.settings); }))

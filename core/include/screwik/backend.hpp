@@ -169,6 +169,17 @@ class SolveMonitor {
       return false;
     }
   }
+  // `workspace` as the backend's own type W when it is one and `made_for_this(w)` says it was made
+  // for this robot (and, where it matters, this backend); else nullptr, with the result filled
+  // by reject_workspace.
+  template <typename W, typename MadeForThis>
+  W* accept_workspace(BackendWorkspace& workspace, const std::string& backend,
+                      MadeForThis&& made_for_this) {
+    auto* own = dynamic_cast<W*>(&workspace);
+    if (own != nullptr && made_for_this(*own)) return own;
+    reject_workspace(backend);
+    return nullptr;
+  }
   // Fills the result as kInvalidInput: the workspace was not made by `backend` for this robot.
   void reject_workspace(const std::string& backend);
   // Both tolerances met by these errors (never true when both tolerances are 0).
