@@ -7,6 +7,7 @@
 #include "screwik/backends/niccd.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/product_of_exponentials.hpp"
+#include "screwik/solver.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/random_robots.hpp"
 
@@ -39,6 +40,41 @@ TEST(NativeAllocation, SolvesAllocateNothingAfterWarmUp) {
       });
       EXPECT_EQ(count, 0) << name << " on " << robot_name;
     }
+  }
+}
+
+// The default solver as a motion planner calls it: lm through a Solver, with restarts (each
+// failed attempt copies its result, message included) and a time budget. Once the workspace has
+// seen every message, solving allocates nothing.
+TEST(NativeAllocation, SolverWithRestartsAllocatesNothingAfterWarmUp) {
+  BackendRegistry registry;
+  register_niccd_backends(registry);
+  const Solver solver({registry.make("lm")});
+  std::mt19937_64 rng(2);
+  for (const std::string robot_name : {"ur5", "wam7r"}) {
+    const Robot robot = builtin_robot(robot_name);
+    std::vector<Objective> objectives;
+    for (int k = 0; k < 20; ++k) {
+      objectives.emplace_back(robot,
+                              forward_kinematics(robot, test::random_configuration(robot, rng)));
+    }
+    const Eigen::VectorXd seed = robot.nominal_configuration();
+    const auto ws = solver.make_workspace(robot);
+    SolverOptions options;
+    options.max_restarts = 50;
+    options.solve.time_budget_ms = 1000.0;
+    SolveResult result;
+    int restarted = 0;
+    for (const Objective& objective : objectives) {
+      solver.solve(objective, seed, options, *ws, result);
+      restarted += result.restarts > 0;
+    }
+    const long count = test::allocations_during([&] {
+      for (const Objective& objective : objectives)
+        solver.solve(objective, seed, options, *ws, result);
+    });
+    EXPECT_EQ(count, 0) << robot_name;
+    if (robot_name == "ur5") EXPECT_GT(restarted, 0) << "no restart happened: the test shows less";
   }
 }
 
