@@ -67,7 +67,7 @@ TEST(LevenbergMarquardt, ReachesSolutionsOnAJointLimit) {
 }
 
 // An unreachable target: lm returns its best pose with local_minimum, long before the iteration
-// limit, which is what keeps the Solver's restarts cheap. Observed: 20–30 iterations.
+// limit, which is what keeps the Solver's restarts cheap. Observed: 13 iterations.
 TEST(LevenbergMarquardt, GivesUpQuicklyAndHonestlyOnAnUnreachableTarget) {
   const Robot robot = builtin_robot("ur5");
   Eigen::Matrix4d far = robot.home();
