@@ -1,10 +1,10 @@
 # One folder per backend; each depends on core and on one optimisation library, and exports its
-# own target (screwik::niccd, screwik::ceres, screwik::nlopt, screwik::kdl) with an explicit
+# own target (screwik::native, screwik::ceres, screwik::nlopt, screwik::kdl) with an explicit
 # registration function. screwik::backends links every one that was built and registers them all.
-set(built niccd)
+set(built native)
 # models/ exports its own link dependencies (nlohmann_json, urdfdom) for static consumers.
 set(package_dependencies ${SCREWIK_MODELS_PACKAGE_DEPENDENCIES})
-add_subdirectory(niccd)
+add_subdirectory(native)
 
 # screwik_optional_backend(FOLDER PACKAGE OPTION): builds backends/FOLDER when OPTION is on and
 # find_package(PACKAGE) succeeds, and records it for screwik::backends and the package config.

@@ -9,6 +9,8 @@ add_library(screwik_core
   src/backend.cpp
   src/registry.cpp
   src/configuration_sampler.cpp
+  src/joint_configuration.cpp
+  src/length_unit.cpp
   src/solver.cpp)
 add_library(screwik::core ALIAS screwik_core)
 set_target_properties(screwik_core PROPERTIES EXPORT_NAME core OUTPUT_NAME screwik_core)

@@ -13,6 +13,12 @@ target_compile_definitions(screwik_test_support PUBLIC
 add_library(screwik_allocation_counter OBJECT support/allocation_counter.cpp)
 target_include_directories(screwik_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The conformance suite every backend passes (support/backend_conformance.hpp), an OBJECT library
+# so that its TEST_Ps are linked into each executable that instantiates them.
+add_library(screwik_backend_conformance OBJECT support/backend_conformance.cpp)
+target_link_libraries(screwik_backend_conformance PUBLIC screwik_test_support screwik::backends
+  screwik::models GTest::gtest)
+
 # screwik_add_test(NAME SOURCES a.cpp b.cpp LIBS lib…): one executable, its tests discovered.
 function(screwik_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
@@ -21,7 +27,7 @@ function(screwik_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir core models backends backends/niccd backends/ceres backends/nlopt backends/kdl core/solver apps package benchmarks)
+foreach(dir core models backends backends/native backends/extension backends/ceres backends/nlopt backends/kdl core/solver apps package benchmarks)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

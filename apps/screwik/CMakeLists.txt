@@ -10,7 +10,6 @@ add_executable(screwik
   target_file.cpp
   solver_flags.cpp
   random_targets.cpp
-  comparison_tolerance.cpp
   comparison.cpp
   comparison_report.cpp
   comparison_plot.cpp

@@ -9,11 +9,11 @@
 #include "comparison.hpp"
 #include "comparison_plot.hpp"
 #include "comparison_report.hpp"
-#include "comparison_tolerance.hpp"
 #include "machine_description.hpp"
 #include "progress_bar.hpp"
 #include "random_targets.hpp"
 #include "robot_option.hpp"
+#include "screwik/backends.hpp"
 #include "screwik/error.hpp"
 #include "screwik/registry.hpp"
 #include "solver_flags.hpp"
@@ -26,7 +26,7 @@ namespace {
 // Newton–Raphson, the solver of TRAC-IK's published baseline.
 constexpr char kPeer[] = "kdl-nr-jl";
 // Compared by default after the default chain, when registered: screwik's own backends
-// (backends/niccd/), then the fastest backend of each peer library (README, "Backends").
+// (backends/native/), then the fastest backend of each peer library (README, "Backends").
 constexpr const char* kDefaultBackends[] = {"lm",   "niccd",       "nr",      "ccd",
                                             "iccd", "nlopt-lbfgs", "ceres-lm"};
 
@@ -82,12 +82,14 @@ int run_compare(const CompareOptions& options) {
       options.tolerance, robot, options.solver.tol_rot, options.solver.tol_pos);
   SolverOptions solver_options = options.solver.options(tolerance.rot, tolerance.pos);
   solver_options.random_seed = restart_seed(options.solver.random_seed);
+  const BackendSettings settings = options.solver.backend_settings();
 
   const std::vector<std::string> names =
       options.backends.empty() ? default_backends() : split_backends(options.backends);
+  const std::vector<BackendSettings> chain_settings = settings_per_chain(settings, names);
   std::vector<Solver> solvers;
-  for (const std::string& name : names) {
-    solvers.push_back(make_checked_solver(name, robot, solver_options));
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    solvers.push_back(make_checked_solver(names[c], robot, chain_settings[c]));
   }
 
   std::vector<Target> targets;

@@ -41,7 +41,7 @@ std::string ratio_text(double numerator, double denominator) {
 }
 
 std::vector<std::string> header_lines(const ComparisonReport& report) {
-  const SolveOptions& solve = report.options.solve;
+  const SolverOptions& options = report.options;
   std::vector<std::string> lines;
   std::string targets = std::to_string(report.targets) + " targets ";
   targets += report.targets_source == "random"
@@ -60,8 +60,8 @@ std::vector<std::string> header_lines(const ComparisonReport& report) {
   std::snprintf(line, sizeof line,
                 "per target: %s budget, %d iterations per backend run, up to %d restarts; times "
                 "in \u00b5s include failures",
-                solve.time_budget_ms ? format("%g ms", *solve.time_budget_ms).c_str() : "no",
-                solve.max_iterations, report.options.max_restarts);
+                options.time_budget_ms ? format("%g ms", *options.time_budget_ms).c_str() : "no",
+                options.max_iterations, options.max_restarts);
   lines.emplace_back(line);
   lines.push_back("machine: " + report.machine + "; build: " + report.build_type);
   return lines;
@@ -159,7 +159,7 @@ void print_csv(const ComparisonReport& report, std::ostream& out) {
 }
 
 json report_to_json(const ComparisonReport& report) {
-  const SolveOptions& solve = report.options.solve;
+  const SolverOptions& options = report.options;
   json backends = json::array();
   for (const BackendSummary& s : report.backends) {
     backends.push_back({{"name", s.name},
@@ -185,9 +185,9 @@ json report_to_json(const ComparisonReport& report) {
         {"rot", report.tolerance.rot},
         {"pos", report.tolerance.pos},
         {"unit", report.tolerance.unit}}},
-      {"time_budget_ms", solve.time_budget_ms ? json(*solve.time_budget_ms) : json(nullptr)},
-      {"max_iterations", solve.max_iterations},
-      {"max_restarts", report.options.max_restarts},
+      {"time_budget_ms", options.time_budget_ms ? json(*options.time_budget_ms) : json(nullptr)},
+      {"max_iterations", options.max_iterations},
+      {"max_restarts", options.max_restarts},
       {"peer", report.peer.empty() ? json(nullptr) : json(report.peer)},
       {"machine", report.machine},
       {"build_type", report.build_type},

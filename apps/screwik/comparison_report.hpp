@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "comparison.hpp"
-#include "comparison_tolerance.hpp"
 #include "screwik/solver.hpp"
 
 namespace screwik::cli {

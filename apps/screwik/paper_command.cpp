@@ -53,7 +53,7 @@ void require_backends(const std::vector<std::string>& names) {
   for (const std::string& name : names) {
     if (!BackendRegistry::global().contains(name)) {
       throw InputError("screwik paper needs the native backend '" + name +
-                       "' (backends/niccd), which this build does not have");
+                       "' (backends/native), which this build does not have");
     }
   }
 }
@@ -93,32 +93,42 @@ int run_paper(const PaperOptions& options) {
   fs::create_directories(directory);
   auto file = [&](const char* name) { return (directory / name).string(); };
 
-  // Simulation I: SCARA and UR5 from Θ_in1 and Θ_in2, NICCD against NR (Figure 2).
-  SolveOptions sim1;
+  // Simulation I: SCARA and UR5 from Θ_in1 and Θ_in2, NICCD against NR (Figure 2); tol_pos
+  // unset: 1e-9·L of each robot.
+  RunOptions sim1;
+  sim1.tol_rot = 1e-9;
+  sim1.max_iterations = 100;
   const std::vector<TracedSolve> simulation1 = traced_solves(table_3(), {"niccd", "nr"}, sim1);
   write_traces_csv(simulation1, file("sim1_traces.csv"));
 
   // Simulation II: Stanford Arm and WAM7R from Θ_in, 150 iterations with the convergence test
   // off (tolerances 0), NICCD against NR (Figure 3).
-  SolveOptions sim2;
+  RunOptions sim2;
   sim2.tol_rot = 0.0;
   sim2.tol_pos = 0.0;
   sim2.max_iterations = 150;
   const std::vector<TracedSolve> simulation2 = traced_solves(table_4(), {"niccd", "nr"}, sim2);
   write_traces_csv(simulation2, file("sim2_traces.csv"));
 
-  // Simulation III: success rates over random goals and initial guesses (Figure 4).
+  // Simulation III: success rates over random goals and initial guesses (Figure 4), without
+  // restarts.
+  const int sim3_iterations = 100;
   const std::vector<std::string> backends = every_backend();
-  const std::vector<SuccessRate> simulation3 = success_rates(
-      kSimulation3Robots, backends, options.targets_per_robot, options.random_seed, 100);
+  const std::vector<SuccessRate> simulation3 =
+      success_rates(kSimulation3Robots, backends, options.targets_per_robot, options.random_seed,
+                    sim3_iterations);
   write_success_csv(simulation3, file("sim3_success.csv"));
 
-  // Simulation IV: the letter F on the UR5 with warm starts (Figures 5 and 6).
+  // Simulation IV: the letter F on the UR5 with warm starts (Figures 5 and 6), no restarts: each
+  // point from the previous solution alone. tol_pos unset: 1e-9·L.
+  SolverOptions sim4;
+  sim4.tol_rot = 1e-9;
+  sim4.max_iterations = 100;
+  sim4.max_restarts = 0;
   const Robot ur5 = builtin_robot("ur5");
   const Solver niccd = make_solver("niccd");
-  const Trajectory simulation4 =
-      solve_trajectory(ur5, letter_f_path(100.0, 20.0, 1.0), niccd, SolverOptions{},
-                       ur5.nominal_configuration(), JumpThreshold{});
+  const Trajectory simulation4 = solve_trajectory(ur5, letter_f_path(100.0, 20.0, 1.0), niccd, sim4,
+                                                  ur5.nominal_configuration(), JumpThreshold{});
   {
     std::ofstream out(file("sim4_trajectory.csv"));
     write_trajectory_csv(ur5, simulation4, out);
@@ -127,7 +137,7 @@ int run_paper(const PaperOptions& options) {
 
   // Simulation V: UR5 from Θ_in2, CCD, ICCD and NICCD (Figures 7–9), to the Simulation III
   // tolerances (the paper does not state Simulation V's).
-  SolveOptions sim5;
+  RunOptions sim5;
   sim5.tol_rot = 1e-6;
   sim5.tol_pos = 1e-6;
   sim5.max_iterations = 200;
@@ -157,10 +167,10 @@ int run_paper(const PaperOptions& options) {
   md << "## Simulation III (Figure 4): success rate (%)\n\n";
   std::snprintf(line, sizeof line,
                 "%d random goals FK(Θ_goal) and %d random initial guesses per robot (random seed "
-                "%llu), success Err_R ≤ 1e-6 and Err_P ≤ 1e-6 mm by screwik's FK, 100 iterations, "
+                "%llu), success Err_R ≤ 1e-6 and Err_P ≤ 1e-6 mm by screwik's FK, %d iterations, "
                 "no restarts.\n\n",
                 options.targets_per_robot, options.targets_per_robot,
-                static_cast<unsigned long long>(options.random_seed));
+                static_cast<unsigned long long>(options.random_seed), sim3_iterations);
   md << line << "| robot | paper NICCD |";
   for (const std::string& backend : backends) md << ' ' << backend << " |";
   md << "\n|---|---|";
@@ -183,7 +193,12 @@ int run_paper(const PaperOptions& options) {
         "x = 400 mm of the UR5 base frame; corners (mm) (400, −60, 100) → (400, −60, 300) → "
         "(400, 60, 300) → (400, −60, 200) → (400, 30, 200), the third segment being the pen-up "
         "move; quintic timing per segment, 20 s at 100 Hz; tool orientation diag(−1, 1, −1). "
-        "NICCD, each solution seeding the next, the first from the nominal configuration.\n\n";
+        "NICCD, each solution seeding the next, the first from the nominal configuration";
+  std::snprintf(line, sizeof line,
+                "; each point to Err_R ≤ 1e-9, Err_P ≤ 1e-9·L, at most %d iterations, %d restarts, "
+                "no time budget.\n\n",
+                sim4.max_iterations, sim4.max_restarts);
+  md << line;
   std::snprintf(line, sizeof line,
                 "| | ours | paper |\n|---|---|---|\n| points | %zu | — |\n| converged | %d | — |\n"
                 "| branch jumps | %d | — |\n| mean time per point | %.1f µs | 5.7 ms (MATLAB) |\n"
@@ -220,6 +235,12 @@ int run_paper(const PaperOptions& options) {
       "wrote %s/{sim1_traces,sim2_traces,sim3_success,sim4_trajectory,sim5_traces}.csv "
       "and report.md\n",
       directory.string().c_str());
+  std::printf(
+      "protocol: single backend runs in Simulations I (%d iterations), II (%d iterations, "
+      "tolerances 0) and V (%d iterations); III %d iterations, no restarts; IV warm starts, %d "
+      "iterations and %d restarts per point; no time budget; tolerances in report.md\n",
+      sim1.max_iterations, sim2.max_iterations, sim5.max_iterations, sim3_iterations,
+      sim4.max_iterations, sim4.max_restarts);
   if (options.plots) {
     run_plot_script("plot_paper.py", {directory.string()});
     std::printf("wrote the figures (SVG and PNG) into %s\n", directory.string().c_str());

@@ -3,11 +3,11 @@
 #include <fstream>
 
 #include "comparison.hpp"
-#include "comparison_tolerance.hpp"
 #include "progress_bar.hpp"
 #include "random_targets.hpp"
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
+#include "screwik/length_unit.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/product_of_exponentials.hpp"
@@ -26,8 +26,8 @@ std::ofstream open_csv(const std::string& path) {
 
 std::vector<TracedSolve> traced_solves(const std::vector<PaperCase>& cases,
                                        const std::vector<std::string>& backends,
-                                       const SolveOptions& options) {
-  SolveOptions traced = options;
+                                       const RunOptions& options) {
+  RunOptions traced = options;
   traced.record_trace = true;
   std::vector<TracedSolve> solves;
   for (const PaperCase& paper_case : cases) {
@@ -67,9 +67,9 @@ std::vector<SuccessRate> success_rates(const std::vector<std::string>& robots,
     const double millimetre = metres ? 1e-3 / *metres : 1.0;
     const ComparisonTolerance tolerance{"paper", 1e-6, 1e-6 * millimetre, robot.length_unit()};
     SolverOptions options;
-    options.solve.tol_rot = tolerance.rot;
-    options.solve.tol_pos = tolerance.pos;
-    options.solve.max_iterations = max_iterations;
+    options.tol_rot = tolerance.rot;
+    options.tol_pos = tolerance.pos;
+    options.max_iterations = max_iterations;
     options.max_restarts = 0;
     options.random_seed = restart_seed(random_seed);
     std::vector<Solver> solvers;

@@ -20,7 +20,7 @@ struct TracedSolve {
 // Every (case, initial guess, backend) with the trace recorded; the target is FK(Θ_goal).
 std::vector<TracedSolve> traced_solves(const std::vector<PaperCase>& cases,
                                        const std::vector<std::string>& backends,
-                                       const SolveOptions& options);
+                                       const RunOptions& options);
 
 // Columns robot,start,backend,iteration,time_us,f,err_rot,err_pos,step.
 void write_traces_csv(const std::vector<TracedSolve>& solves, const std::string& path);

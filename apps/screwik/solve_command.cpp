@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "number_list.hpp"
 #include "robot_option.hpp"
+#include "screwik/backends.hpp"
 #include "screwik/error.hpp"
 #include "screwik/objective.hpp"
 #include "solver_flags.hpp"
@@ -93,9 +94,10 @@ int run_solve(const SolveCommandOptions& options) {
     throw InputError("--seed goes with --pose; a targets file gives each target's \"seed\"");
   }
   const Robot robot = options.robot.load();
-  SolverOptions solver_options = options.solver.options(SolveOptions{}.tol_rot, std::nullopt);
-  solver_options.solve.record_trace = options.trace;
-  const Solver solver = make_checked_solver(options.backend, robot, solver_options);
+  SolverOptions solver_options = options.solver.options(SolverOptions{}.tol_rot, std::nullopt);
+  solver_options.record_trace = options.trace;
+  const Solver solver =
+      make_checked_solver(options.backend, robot, options.solver.backend_settings());
 
   TargetFile file;
   if (!options.pose.empty()) {
@@ -164,15 +166,13 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   command->add_flag("--trace", options->trace, "record every iteration in the results");
   command->add_flag("--orthonormalize", options->orthonormalize,
                     "project target rotations onto SO(3) (SVD) instead of rejecting those off it");
-  // A single attempt from the nominal seed misses about 11 % of reachable UR5 targets at the
-  // default tolerance (lm, 1,000 targets); 100 restarts reach them all, in under 1 ms each, and
-  // with no time budget the answer does not depend on the machine.
-  options->solver.max_restarts = 100;
   options->solver.add_to(*command, "seed of the restart generator (restart k uses its k-th seed)");
+  // SolverOptions{}'s defaults; with no time budget the answer does not depend on the machine.
   command->footer(
-      "Defaults: --tol-rot 1e-9, --tol-pos 1e-9 L (L: the robot's length scale), up to 100 "
-      "restarts, no time budget. Exit status 0 even when a target is not reached: each result "
-      "has its status.");
+      "Defaults: --tol-rot 1e-9, --tol-pos 1e-9 L (L: the robot's length scale), up to " +
+      std::to_string(SolverOptions{}.max_restarts) +
+      " restarts, no time budget. Exit status 0 even when a target is not reached: "
+      "each result has its status.");
   command->callback([options, &exit_code] { exit_code = run_solve(*options); });
 }
 

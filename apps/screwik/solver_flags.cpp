@@ -1,11 +1,26 @@
 #include "solver_flags.hpp"
 
+#include <algorithm>
+
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
 
 namespace screwik::cli {
+namespace {
 
-std::string default_solver_chain() { return "lm"; }
+// The backend names of a chain "a+b+c" (make_solver rejects an empty one).
+std::vector<std::string> chain_backends(const std::string& chain) {
+  std::vector<std::string> names;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t plus = chain.find('+', begin);
+    names.push_back(chain.substr(begin, plus == std::string::npos ? plus : plus - begin));
+    if (plus == std::string::npos) return names;
+    begin = plus + 1;
+  }
+}
+
+}  // namespace
 
 void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help) {
   command.add_option("--tol-rot", tol_rot, "bound on Err_R = ||R - R_e||_F (eq. 77)")
@@ -21,7 +36,9 @@ void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help)
       ->check(CLI::PositiveNumber);
   command.add_option("--lambda", lambda, "λ of eq. 22 (default: the robot's, eq. 75)")
       ->check(CLI::PositiveNumber);
-  command.add_option("--set", settings, "backend setting key=value (repeatable)");
+  command.add_option("--set", settings,
+                     "backend setting key=value, for every backend of the chain, or "
+                     "backend.key=value, for that backend only (repeatable)");
   command
       .add_option("--max-restarts", max_restarts,
                   "random restarts after the chain fails from the seed")
@@ -32,37 +49,56 @@ void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help)
 
 SolverOptions SolverFlags::options(double default_rot, std::optional<double> default_pos) const {
   SolverOptions options;
-  options.solve.tol_rot = tol_rot.value_or(default_rot);
-  options.solve.tol_pos = tol_pos ? tol_pos : default_pos;
-  options.solve.max_iterations = max_iterations;
-  options.solve.time_budget_ms = time_budget_ms;
-  options.solve.lambda = lambda;
-  options.solve.settings = parse_settings(settings);
+  options.tol_rot = tol_rot.value_or(default_rot);
+  options.tol_pos = tol_pos ? tol_pos : default_pos;
+  options.max_iterations = max_iterations;
+  options.time_budget_ms = time_budget_ms;
+  options.lambda = lambda;
   options.max_restarts = max_restarts;
   options.random_seed = random_seed;
   return options;
 }
 
-std::map<std::string, std::string> parse_settings(const std::vector<std::string>& entries) {
-  std::map<std::string, std::string> settings;
-  for (const std::string& entry : entries) {
+BackendSettings SolverFlags::backend_settings() const {
+  BackendSettings parsed;
+  for (const std::string& entry : settings) {
     const std::size_t equals = entry.find('=');
     if (equals == std::string::npos || equals == 0) {
       throw InputError("--set takes key=value, got '" + entry + "'");
     }
-    settings[entry.substr(0, equals)] = entry.substr(equals + 1);
+    parsed[entry.substr(0, equals)] = entry.substr(equals + 1);
   }
-  return settings;
+  return parsed;
 }
 
 Solver make_checked_solver(const std::string& chain, const Robot& robot,
-                           const SolverOptions& options) {
-  Solver solver = make_solver(chain);
-  for (const auto& backend : solver.chain()) {
-    backend->check_robot(robot);
-    backend->check_settings(options.solve.settings);
-  }
+                           const BackendSettings& settings) {
+  Solver solver = make_solver(chain, settings);
+  for (const auto& backend : solver.chain()) backend->check_robot(robot);
   return solver;
+}
+
+std::vector<BackendSettings> settings_per_chain(const BackendSettings& settings,
+                                                const std::vector<std::string>& chains) {
+  std::vector<std::vector<std::string>> backends;
+  for (const std::string& chain : chains) backends.push_back(chain_backends(chain));
+  std::vector<BackendSettings> per_chain(chains.size());
+  for (const auto& [key, value] : settings) {
+    const std::size_t dot = key.find('.');
+    bool used = false;
+    for (std::size_t c = 0; c < chains.size(); ++c) {
+      const bool meant = dot == std::string::npos ||
+                         std::find(backends[c].begin(), backends[c].end(), key.substr(0, dot)) !=
+                             backends[c].end();
+      if (meant) per_chain[c][key] = value;
+      used = used || meant;
+    }
+    if (!used) {
+      throw InputError("setting '" + key + "' is scoped to backend '" + key.substr(0, dot) +
+                       "', which none of the compared chains has");
+    }
+  }
+  return per_chain;
 }
 
 }  // namespace screwik::cli

@@ -1,34 +1,30 @@
-// The command-line flags that fill SolverOptions, shared by `screwik solve` and `screwik compare`.
+// The command-line flags that fill SolverOptions and the backends' settings, shared by
+// `screwik solve`, `screwik compare` and `screwik trajectory`.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "screwik/backend_options.hpp"
 #include "screwik/robot.hpp"
 #include "screwik/solver.hpp"
 
 namespace screwik::cli {
 
-// The solver used when --backend / --backends is not given: the one place in apps that names it.
-// Chosen by measurement (README.md, "Backends"; standard tolerance, 5 ms budget, restarts): lm,
-// with no fallback, reached 100 % on 1,000 UR5 and WAM7R targets and on 1,000 random 5–8-joint
-// mixed chains with limits, at means of 15.5, 12.2 and 21.0 µs, 3.2–5.7 times faster than the
-// next best (nlopt-lbfgs: 100 %, 100 %, 99.8 %); a fallback after lm (lm+nlopt-lbfgs) only
-// slowed the mixed chains, as restarting lm from a new seed is cheaper than a second method.
-// It is native, so every build has it.
-std::string default_solver_chain();
-
+// Each flag's default is SolverOptions{}'s; a command with its own protocol sets the fields
+// before add_to, so that --help shows them.
 struct SolverFlags {
   std::optional<double> tol_rot;
   std::optional<double> tol_pos;
-  int max_iterations = SolveOptions{}.max_iterations;
+  int max_iterations = SolverOptions{}.max_iterations;
   std::optional<double> time_budget_ms;
   std::optional<double> lambda;
-  std::vector<std::string> settings;  // "key=value", passed to every backend of the chain
+  // The --set entries as given: "key=value" for every backend of the chain, "backend.key=value"
+  // for that backend only.
+  std::vector<std::string> settings;
   int max_restarts = SolverOptions{}.max_restarts;
   std::uint64_t random_seed = SolverOptions{}.random_seed;
 
@@ -36,18 +32,24 @@ struct SolverFlags {
   // --max-restarts and --random-seed (`random_seed_help` says what else the seed drives).
   void add_to(CLI::App& command, const std::string& random_seed_help);
 
-  // The options for `robot`, with `tol_rot` / `tol_pos` as given or else `default_rot` /
-  // `default_pos`. Throws InputError for a malformed --set.
+  // The options of the solve, with `tol_rot` / `tol_pos` as given or else `default_rot` /
+  // `default_pos`.
   SolverOptions options(double default_rot, std::optional<double> default_pos) const;
+
+  // The --set entries by key, for make_solver. Throws InputError for an entry without '=' or with
+  // an empty key.
+  BackendSettings backend_settings() const;
 };
 
-// "key=value" pairs. Throws InputError for an entry without '=' or with an empty key.
-std::map<std::string, std::string> parse_settings(const std::vector<std::string>& entries);
-
-// make_solver(chain), after checking that every backend of the chain accepts the settings and
-// the robot, so a bad --set or an unsupported robot fails once, up front, with the backend's
-// message.
+// make_solver(chain, settings), then check_robot on every backend of the chain, so that a bad
+// --set or an unsupported robot fails once, up front, with the backend's message.
 Solver make_checked_solver(const std::string& chain, const Robot& robot,
-                           const SolverOptions& options);
+                           const BackendSettings& settings);
+
+// For several chains run side by side (`screwik compare`): the settings of each chain, the
+// unscoped ones and those scoped to a backend the chain has, so that "lm.key=value" tunes lm
+// wherever it runs. Throws InputError for a setting scoped to a backend that no chain has.
+std::vector<BackendSettings> settings_per_chain(const BackendSettings& settings,
+                                                const std::vector<std::string>& chains);
 
 }  // namespace screwik::cli

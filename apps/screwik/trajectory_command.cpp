@@ -7,12 +7,13 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "comparison_tolerance.hpp"
 #include "letter_f_path.hpp"
 #include "number_list.hpp"
 #include "python_plot.hpp"
 #include "robot_option.hpp"
+#include "screwik/backends.hpp"
 #include "screwik/error.hpp"
+#include "screwik/length_unit.hpp"
 #include "solver_flags.hpp"
 #include "trajectory.hpp"
 
@@ -51,8 +52,10 @@ int run_trajectory(const TrajectoryOptions& options) {
       options.poses.empty()
           ? letter_f_path(options.rate_hz, options.duration_s, millimetres_to_model(robot))
           : read_pose_path_csv(options.poses);
-  const SolverOptions solver_options = options.solver.options(SolveOptions{}.tol_rot, std::nullopt);
-  const Solver solver = make_checked_solver(options.backend, robot, solver_options);
+  const SolverOptions solver_options =
+      options.solver.options(SolverOptions{}.tol_rot, std::nullopt);
+  const Solver solver =
+      make_checked_solver(options.backend, robot, options.solver.backend_settings());
   const Eigen::VectorXd seed = options.seed.empty()
                                    ? robot.nominal_configuration()
                                    : parse_joint_values(options.seed, robot, "--seed");
@@ -127,6 +130,9 @@ void add_trajectory_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   command->add_flag("--plot", options->plot,
                     "draw the path (desired vs achieved) and the joints against time, SVG and PNG");
+  // Warm starts, no restarts by default: each point starts from the previous solution, and a
+  // restart from a random seed, after a failed warm start, could land on another branch.
+  options->solver.max_restarts = 0;
   options->solver.add_to(*command, "seed of the restart generator");
   command->callback([options, &exit_code] { exit_code = run_trajectory(*options); });
 }

@@ -1,10 +1,14 @@
 #include "screwik/backend.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
+#include "screwik/backend_support.hpp"
 #include "screwik/error.hpp"
+#include "screwik/joint_configuration.hpp"
 #include "screwik/product_of_exponentials.hpp"
 
 namespace screwik {
@@ -25,32 +29,6 @@ const char* to_string(SolveStatus status) {
   return "invalid_input";
 }
 
-const char* to_string(StepKind step) {
-  switch (step) {
-    case StepKind::kNone:
-      return "none";
-    case StepKind::kNewton:
-      return "newton";
-    case StepKind::kIccd:
-      return "iccd";
-    case StepKind::kCcd:
-      return "ccd";
-    case StepKind::kRescaledIccd:
-      return "rescaled_iccd";
-    case StepKind::kHalfTurn:
-      return "half_turn";
-    case StepKind::kJacobianPseudoinverse:
-      return "jacobian_pinv";
-    case StepKind::kDampedGaussNewton:
-      return "damped_gauss_newton";
-    case StepKind::kRejected:
-      return "rejected";
-    case StepKind::kOther:
-      return "other";
-  }
-  return "other";
-}
-
 std::string SolveResult::brief_report() const {
   char line[256];
   std::snprintf(line, sizeof line, "%s: %s after %d iterations, Err_R %.3g, Err_P %.3g, %.1f us",
@@ -60,74 +38,75 @@ std::string SolveResult::brief_report() const {
   return out;
 }
 
-void Backend::check_settings(const std::map<std::string, std::string>& settings) const {
-  Settings(name(), settings).allow_only({});
+BackendWorkspace::BackendWorkspace(const Robot& robot)
+    : kinematics(robot), robot_name_(robot.name()), robot_fingerprint_(robot.fingerprint()) {}
+
+std::unique_ptr<BackendWorkspace> Backend::make_workspace(const Robot& robot) const {
+  check_robot(robot);
+  std::unique_ptr<BackendWorkspace> workspace = create_workspace(robot);
+  workspace->backend_ = name();
+  return workspace;
+}
+
+namespace {
+
+bool lambda_is_valid(const RunOptions& options) {
+  return !options.lambda || (std::isfinite(*options.lambda) && *options.lambda > 0.0);
+}
+
+}  // namespace
+
+void Backend::solve(const Objective& given, const Eigen::VectorXd& seed, const RunOptions& options,
+                    BackendWorkspace& workspace, SolveResult& result) const {
+  const bool valid_lambda = lambda_is_valid(options);
+  const Objective objective =
+      options.lambda && valid_lambda ? given.with_lambda(*options.lambda) : given;
+  SolveMonitor monitor(objective, options, result);
+  result.backend = name();
+  result.restart = 0;
+  result.restarts = 0;
+  const Robot& robot = objective.robot();
+  if (!valid_lambda) {
+    monitor.fail(SolveStatus::kInvalidInput, "lambda must be a finite number > 0");
+    return;
+  }
+  if (const std::string problem = monitor.check(seed); !problem.empty()) {
+    monitor.fail(SolveStatus::kInvalidInput, problem);
+    return;
+  }
+  if (workspace.backend() != name() || workspace.robot_fingerprint() != robot.fingerprint()) {
+    monitor.fail(SolveStatus::kInvalidInput,
+                 "the workspace was made by backend '" + workspace.backend() + "' for robot '" +
+                     workspace.robot_name() + "'; this solve needs one made by backend '" + name() +
+                     "' for robot '" + robot.name() +
+                     "' (make one per robot: robots are told apart by content, not by name)");
+    return;
+  }
+  result.q.resize(robot.dof());
+  RunEnd end;
+  try {
+    end = run(objective, seed, options, workspace, monitor, result.q);
+  } catch (const InputError& error) {
+    monitor.fail(SolveStatus::kInvalidInput, error.what());
+    return;
+  }
+  if (end.status == SolveStatus::kInvalidInput) {
+    monitor.fail(end.status, end.message);
+    return;
+  }
+  normalize(robot, result.q);
+  monitor.finish(result.q, end, workspace.kinematics);
 }
 
 SolveResult Backend::solve(const Objective& objective, const Eigen::VectorXd& seed,
-                           const SolveOptions& options) const {
+                           const RunOptions& options) const {
   SolveResult result;
   auto workspace = make_workspace(objective.robot());
   solve(objective, seed, options, *workspace, result);
   return result;
 }
 
-void Settings::allow_only(std::initializer_list<const char*> known) const {
-  for (const auto& [key, value] : settings_) {
-    bool found = false;
-    for (const char* k : known) found = found || key == k;
-    if (found) continue;
-    std::string message = "backend '" + backend_ + "' has no setting '" + key + "'";
-    if (known.size() == 0) {
-      message += " (it takes no settings)";
-    } else {
-      message += " (known:";
-      for (const char* k : known) message += std::string(" ") + k;
-      message += ")";
-    }
-    throw InputError(message);
-  }
-}
-
-// A linear scan compares with the C string in place: map::find(const char*) would build a
-// std::string per lookup, which allocates for keys over 15 characters, on every solve.
-const std::string* Settings::find(const char* key) const {
-  for (const auto& [name, value] : settings_) {
-    if (name == key) return &value;
-  }
-  return nullptr;
-}
-
-double Settings::number(const char* key, double fallback) const {
-  const std::string* it = find(key);
-  if (it == nullptr) return fallback;
-  char* end = nullptr;
-  const double value = std::strtod(it->c_str(), &end);
-  if (end == it->c_str() || *end != '\0' || !std::isfinite(value)) {
-    throw InputError("backend '" + backend_ + "': setting '" + key + "' must be a number, got '" +
-                     *it + "'");
-  }
-  return value;
-}
-
-int Settings::integer(const char* key, int fallback) const {
-  const std::string* it = find(key);
-  if (it == nullptr) return fallback;
-  char* end = nullptr;
-  const long value = std::strtol(it->c_str(), &end, 10);
-  if (end == it->c_str() || *end != '\0') {
-    throw InputError("backend '" + backend_ + "': setting '" + key + "' must be an integer, got '" +
-                     *it + "'");
-  }
-  return static_cast<int>(value);
-}
-
-std::string Settings::text(const char* key, const std::string& fallback) const {
-  const std::string* it = find(key);
-  return it == nullptr ? fallback : *it;
-}
-
-SolveMonitor::SolveMonitor(const Objective& objective, const SolveOptions& options,
+SolveMonitor::SolveMonitor(const Objective& objective, const RunOptions& options,
                            SolveResult& result)
     : objective_(objective),
       options_(options),
@@ -144,28 +123,23 @@ SolveMonitor::SolveMonitor(const Objective& objective, const SolveOptions& optio
   result_.iterations = 0;
 }
 
-bool SolveMonitor::accept_seed(const Eigen::VectorXd& seed) {
+std::string SolveMonitor::check(const Eigen::VectorXd& seed) const {
   const Robot& robot = objective_.robot();
   if (seed.size() != robot.dof()) {
     std::ostringstream out;
     out << "seed has " << seed.size() << " values, robot '" << robot.name() << "' has "
         << robot.dof() << " joints";
-    fail(SolveStatus::kInvalidInput, out.str());
-    return false;
+    return out.str();
   }
-  if (!seed.allFinite()) {
-    fail(SolveStatus::kInvalidInput, "seed contains NaN or infinity");
-    return false;
-  }
+  if (!seed.allFinite()) return "seed contains NaN or infinity";
   if (!(tol_rot_ >= 0.0) || !(tol_pos_ >= 0.0) || options_.max_iterations < 0) {
-    fail(SolveStatus::kInvalidInput, "tolerances must be >= 0 and max_iterations >= 0");
-    return false;
+    return "tolerances must be >= 0 and max_iterations >= 0";
   }
-  return true;
+  return {};
 }
 
 bool SolveMonitor::converged(const PoseError& error) const {
-  if (tol_rot_ == 0.0 && tol_pos_ == 0.0) return false;
+  if (runs_to_iteration_limit()) return false;
   return error.rotation <= tol_rot_ && error.position <= tol_pos_;
 }
 
@@ -175,66 +149,100 @@ double SolveMonitor::elapsed_us() const {
   return std::chrono::duration<double, std::micro>(Clock::now() - start_).count();
 }
 
+std::optional<double> SolveMonitor::remaining_seconds() const {
+  if (!deadline_) return std::nullopt;
+  return std::max(0.0, std::chrono::duration<double>(*deadline_ - Clock::now()).count());
+}
+
 void SolveMonitor::record(int iteration, double f, const PoseError& error, StepKind step) {
   if (!options_.record_trace) return;
   result_.trace.push_back({iteration, f, error.rotation, error.position, elapsed_us(), step});
 }
 
-void SolveMonitor::finish(const Eigen::VectorXd& q, int iterations, SolveStatus status,
-                          Workspace& ws, const char* message) {
+void SolveMonitor::finish(const Eigen::VectorXd& q, const RunEnd& end, Workspace& ws) {
   const Robot& robot = objective_.robot();
-  result_.q = q;
-  forward_kinematics(robot, result_.q, ws);
+  forward_kinematics(robot, q, ws);
   const PoseError error = objective_.pose_error(ws);
   result_.f = objective_.value(ws);
   result_.err_rot = error.rotation;
   result_.err_pos = error.position;
-  result_.iterations = iterations;
-  result_.status = status;
-  result_.message = message;
-  if (status == SolveStatus::kConverged && !robot.within_limits(result_.q)) {
+  result_.iterations = end.iterations;
+  result_.status = end.status;
+  result_.message = end.message;
+  if (end.status == SolveStatus::kConverged && !robot.within_limits(q)) {
     result_.status = SolveStatus::kLocalMinimum;
     result_.message = "solution outside the joint limits";
-  } else if (status == SolveStatus::kConverged && !converged(error)) {
+  } else if (end.status == SolveStatus::kConverged && !converged(error)) {
     result_.status = SolveStatus::kLocalMinimum;
     result_.message = "backend claimed convergence but the pose error is above tolerance";
   }
   result_.elapsed_us = elapsed_us();
 }
 
-namespace {
-
-bool lambda_is_valid(const SolveOptions& options) {
-  return !options.lambda || (std::isfinite(*options.lambda) && *options.lambda > 0.0);
-}
-
-}  // namespace
-
-Objective objective_with_options(const Objective& given, const SolveOptions& options) {
-  return options.lambda && lambda_is_valid(options) ? given.with_lambda(*options.lambda) : given;
-}
-
-bool SolveMonitor::accept_seed_and_lambda(const Eigen::VectorXd& seed) {
-  if (!accept_seed(seed)) return false;
-  if (!lambda_is_valid(options_)) {
-    fail(SolveStatus::kInvalidInput, "lambda must be a finite number > 0");
-    return false;
-  }
-  return true;
-}
-
-void SolveMonitor::reject_workspace(const std::string& backend) {
-  fail(SolveStatus::kInvalidInput, "the workspace was not made by backend '" + backend +
-                                       "' for a robot with " +
-                                       std::to_string(objective_.robot().dof()) + " joints");
-}
-
-void SolveMonitor::fail(SolveStatus status, const std::string& message) {
+void SolveMonitor::fail(SolveStatus status, std::string_view message) {
   result_.status = status;
   result_.message = message;
   result_.elapsed_us = elapsed_us();
   result_.f = std::numeric_limits<double>::quiet_NaN();
   result_.err_rot = result_.err_pos = std::numeric_limits<double>::quiet_NaN();
+}
+
+const std::string* SettingsReader::take(const char* key) {
+  known_.emplace_back(key);
+  const auto it = settings_.find(key);
+  return it == settings_.end() ? nullptr : &it->second;
+}
+
+void SettingsReader::number(const char* key, double& field) {
+  const std::string* value = take(key);
+  if (value == nullptr) return;
+  char* end = nullptr;
+  const double parsed = std::strtod(value->c_str(), &end);
+  if (end == value->c_str() || *end != '\0' || !std::isfinite(parsed)) {
+    throw InputError("backend '" + backend_ + "': setting '" + key +
+                     "' must be a finite number, got '" + *value + "'");
+  }
+  field = parsed;
+}
+
+void SettingsReader::integer(const char* key, int& field) {
+  const std::string* value = take(key);
+  if (value == nullptr) return;
+  char* end = nullptr;
+  errno = 0;
+  const long long parsed = std::strtoll(value->c_str(), &end, 10);
+  if (end == value->c_str() || *end != '\0' || errno == ERANGE ||
+      parsed < std::numeric_limits<int>::min() || parsed > std::numeric_limits<int>::max()) {
+    throw InputError("backend '" + backend_ + "': setting '" + key +
+                     "' must be an integer within the range of int, got '" + *value + "'");
+  }
+  field = static_cast<int>(parsed);
+}
+
+void SettingsReader::finish() const {
+  for (const auto& [key, value] : settings_) {
+    bool found = false;
+    for (const std::string& k : known_) found = found || key == k;
+    if (found) continue;
+    std::string message = "backend '" + backend_ + "' has no setting '" + key + "'";
+    if (known_.empty()) {
+      message += " (it takes no settings)";
+    } else {
+      message += " (known:";
+      for (const std::string& k : known_) message += " " + k;
+      message += ")";
+    }
+    throw InputError(message);
+  }
+}
+
+void require_option(const std::string& backend, bool valid, const char* field, const char* rule,
+                    double value) {
+  if (valid) return;
+  std::ostringstream out;
+  out << "backend '" << backend << "': option '" << field << "' must be " << rule << ", got "
+      << value;
+  throw InputError(out.str());
 }
 
 }  // namespace screwik

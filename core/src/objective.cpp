@@ -1,8 +1,11 @@
 #include "screwik/objective.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
+#include "screwik/configuration_sampler.hpp"
 #include "screwik/error.hpp"
 #include "screwik/product_of_exponentials.hpp"
 
@@ -155,45 +158,27 @@ PoseError Objective::pose_error(const Eigen::Ref<const Eigen::VectorXd>& q, Work
   return pose_error(ws);
 }
 
-JointFrame Objective::joint_frame(const Eigen::Matrix4d& prefix,
-                                  const Eigen::Matrix4d& suffix) const {
-  // Eqs. 29–32: (R_t, P_t) is the target seen from the joint's own frame, prefix⁻¹ E.
-  const Eigen::Matrix3d Rp_t = prefix.topLeftCorner<3, 3>().transpose();
-  JointFrame frame;
-  frame.R_a = suffix.topLeftCorner<3, 3>();
-  frame.P_a = suffix.topRightCorner<3, 1>();
-  frame.R_t.noalias() = Rp_t * target_.topLeftCorner<3, 3>();
-  frame.P_t.noalias() = Rp_t * (target_.topRightCorner<3, 1>() - prefix.topRightCorner<3, 1>());
-  return frame;
-}
-
-JointCoefficients Objective::joint_coefficients(int joint, const JointFrame& f) const {
-  const Joint& j = robot_->joint(joint);
-  const double l2 = 2.0 * lambda_;
-  JointCoefficients c;
-  if (j.is_prismatic()) {
-    // Eqs. 36–37 with Ω = 0, and λ restored on θ (ERRATA.md, 1).
-    c.r3 = l2 * j.v.squaredNorm();
-    c.r4 = l2 * (f.P_a - f.P_t).dot(j.v);
-    return c;
+double estimate_lambda(const Robot& robot) {
+  constexpr int kSamples = 512;
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(kSamples);
+  ConfigurationSampler sampler(0x5C4E3D1Cull);
+  Workspace ws(robot);
+  Eigen::VectorXd q(robot.dof());
+  for (int s = 0; s < kSamples; ++s) {
+    sampler.sample(robot, q);
+    positions.push_back(forward_kinematics(robot, q, ws).topRightCorner<3, 1>());
   }
-  const Eigen::Matrix3d W = hat(j.omega);
-  const Eigen::Matrix3d W2 = W * W;
-  const Eigen::Vector3d Wv = W * j.v;
-  const Eigen::Vector3d W2v = W * Wv;
-  // Eq. 34 and eq. 35; r3 = r4 = 0 because (I + Ω²)v = ω(ω·v) = 0 for a zero-pitch joint.
-  c.r1 = l2 * ((f.P_t - f.P_a).dot(W2v) - f.P_t.dot(W * f.P_a)) -
-         2.0 * f.R_t.cwiseProduct(W * f.R_a).sum();
-  c.r2 = l2 * ((f.P_a + f.P_t).dot(Wv) - Wv.squaredNorm() + f.P_t.dot(W2 * f.P_a)) +
-         2.0 * f.R_t.cwiseProduct(W2 * f.R_a).sum();
-  return c;
-}
-
-double Objective::joint_value(int joint, const JointFrame& f, double theta) const {
-  const Eigen::Matrix4d E = exp_se3(robot_->joint(joint).screw(), theta);
-  const Eigen::Matrix3d R = E.topLeftCorner<3, 3>();
-  return (R * f.R_a - f.R_t).squaredNorm() +
-         lambda_ * (R * f.P_a + E.topRightCorner<3, 1>() - f.P_t).squaredNorm();
+  double diameter_sq = 0.0;
+  for (int a = 0; a < kSamples; ++a) {
+    for (int b = a + 1; b < kSamples; ++b) {
+      diameter_sq = std::max(diameter_sq, (positions[a] - positions[b]).squaredNorm());
+    }
+  }
+  // A tool that cannot move (no joint displaces it) has no position scale of its own: use L.
+  const double L = robot.length_scale();
+  if (diameter_sq <= 1e-18 * L * L) diameter_sq = L * L;
+  return 8.0 / diameter_sq;
 }
 
 }  // namespace screwik

@@ -1,18 +1,13 @@
 #include "screwik/product_of_exponentials.hpp"
 
 namespace screwik {
-namespace {
 
-// out = a·b for rigid transforms: the rotation and translation blocks only, since the last rows
-// are [0 0 0 1] (about half the work of a 4×4 product).
-void compose(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, Eigen::Matrix4d& out) {
+void compose_rigid(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, Eigen::Matrix4d& out) {
   out.topLeftCorner<3, 3>().noalias() = a.topLeftCorner<3, 3>() * b.topLeftCorner<3, 3>();
   out.topRightCorner<3, 1>().noalias() =
       a.topLeftCorner<3, 3>() * b.topRightCorner<3, 1>() + a.topRightCorner<3, 1>();
   out.row(3) << 0.0, 0.0, 0.0, 1.0;
 }
-
-}  // namespace
 
 const Eigen::Matrix4d& forward_kinematics(const Robot& robot,
                                           const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -29,9 +24,9 @@ const Eigen::Matrix4d& forward_kinematics(const Robot& robot,
     const Eigen::Vector3d w = R * joint.omega;
     ws.space_screws[k].head<3>() = w;
     ws.space_screws[k].tail<3>() = R * joint.v + p.cross(w);
-    compose(before, ws.joint_transforms[k], ws.prefix[k + 1]);
+    compose_rigid(before, ws.joint_transforms[k], ws.prefix[k + 1]);
   }
-  compose(ws.prefix[static_cast<std::size_t>(n)], robot.home(), ws.pose);
+  compose_rigid(ws.prefix[static_cast<std::size_t>(n)], robot.home(), ws.pose);
   return ws.pose;
 }
 
@@ -39,16 +34,6 @@ Eigen::Matrix4d forward_kinematics(const Robot& robot, const Eigen::VectorXd& q)
   robot.check_configuration(q);
   Workspace ws(robot);
   return forward_kinematics(robot, q, ws);
-}
-
-void compute_suffixes(const Robot& robot, Workspace& ws) {
-  const int n = robot.dof();
-  if (n == 0) return;
-  ws.suffix[static_cast<std::size_t>(n - 1)] = robot.home();
-  for (int i = n - 2; i >= 0; --i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    compose(ws.joint_transforms[k + 1], ws.suffix[k + 1], ws.suffix[k]);
-  }
 }
 
 void space_jacobian(const Workspace& ws, Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J) {

@@ -11,16 +11,15 @@ BackendRegistry& BackendRegistry::global() {
   return registry;
 }
 
-void BackendRegistry::add(const std::string& name, const std::string& description,
-                          Factory factory) {
+void BackendRegistry::add(BackendInfo info, Factory factory) {
   std::lock_guard lock(mutex_);
   for (Entry& e : entries_) {
-    if (e.info.name == name) {
-      e = {{name, description}, std::move(factory)};
+    if (e.info.name == info.name) {
+      e = {std::move(info), std::move(factory)};
       return;
     }
   }
-  entries_.push_back({{name, description}, std::move(factory)});
+  entries_.push_back({std::move(info), std::move(factory)});
 }
 
 bool BackendRegistry::contains(const std::string& name) const {
@@ -29,15 +28,18 @@ bool BackendRegistry::contains(const std::string& name) const {
                      [&](const Entry& e) { return e.info.name == name; });
 }
 
-std::unique_ptr<Backend> BackendRegistry::make(const std::string& name) const {
-  Factory factory;
+std::unique_ptr<Backend> BackendRegistry::make(const std::string& name,
+                                               const BackendOptions& options) const {
+  const Entry* found = nullptr;
+  Entry entry;
   {
     std::lock_guard lock(mutex_);
     for (const Entry& e : entries_) {
-      if (e.info.name == name) factory = e.factory;
+      if (e.info.name == name) found = &e;
     }
+    if (found != nullptr) entry = *found;
   }
-  if (factory) return factory();
+  if (found != nullptr) return entry.factory(entry.info, options);
   std::string message = "unknown backend '" + name + "'; registered backends:";
   for (const BackendInfo& info : list()) message += " " + info.name;
   throw InputError(message);

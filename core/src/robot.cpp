@@ -5,14 +5,13 @@
 #include <cstdint>
 #include <sstream>
 
-#include "screwik/configuration_sampler.hpp"
 #include "screwik/error.hpp"
+#include "screwik/objective.hpp"
 
 namespace screwik {
 namespace {
 
 constexpr double kUnitTolerance = 1e-9;
-constexpr double kPi = 3.14159265358979323846;
 
 bool all_finite(const Eigen::Vector3d& x) { return x.allFinite(); }
 
@@ -30,14 +29,23 @@ std::string format_vector(const Eigen::Vector3d& x) {
   return out.str();
 }
 
-Eigen::Vector3d tool_position(const std::vector<Joint>& joints, const Eigen::Matrix4d& home,
-                              const Eigen::VectorXd& q) {
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    T = T * exp_se3(joints[i].screw(), q[static_cast<Eigen::Index>(i)]);
+// FNV-1a over the bytes of the values that define the chain (−0 read as 0).
+class Fingerprint {
+ public:
+  void add(double x) {
+    if (x == 0.0) x = 0.0;
+    add_bytes(&x, sizeof x);
   }
-  return (T * home).block<3, 1>(0, 3);
-}
+  void add(int x) { add_bytes(&x, sizeof x); }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  void add_bytes(const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) hash_ = (hash_ ^ bytes[k]) * 0x100000001B3ull;
+  }
+  std::uint64_t hash_ = 0xCBF29CE484222325ull;
+};
 
 }  // namespace
 
@@ -158,26 +166,22 @@ Robot::Robot(std::string name, std::vector<Joint> joints, const Eigen::Matrix4d&
     }
   }
 
-  // λ from eq. 75 (see the header).
-  constexpr int kSamples = 512;
-  std::vector<Eigen::Vector3d> positions;
-  positions.reserve(kSamples);
-  ConfigurationSampler sampler(0x5C4E3D1Cull);
-  Eigen::VectorXd q(dof());
-  for (int s = 0; s < kSamples; ++s) {
-    sampler.sample(*this, q);
-    positions.push_back(tool_position(joints_, home_, q));
-  }
-  double diameter_sq = 0.0;
-  for (int a = 0; a < kSamples; ++a) {
-    for (int b = a + 1; b < kSamples; ++b) {
-      diameter_sq = std::max(diameter_sq, (positions[a] - positions[b]).squaredNorm());
+  default_lambda_ = estimate_lambda(*this);
+
+  Fingerprint fingerprint;
+  fingerprint.add(dof());
+  for (const Joint& j : joints_) {
+    fingerprint.add(static_cast<int>(j.type));
+    fingerprint.add(j.has_limits ? 1 : 0);
+    for (int k = 0; k < 3; ++k) fingerprint.add(j.omega[k]);
+    for (int k = 0; k < 3; ++k) fingerprint.add(j.v[k]);
+    if (j.has_limits) {
+      fingerprint.add(j.lower);
+      fingerprint.add(j.upper);
     }
   }
-  // A tool that cannot move (no joint displaces it) has no position scale of its own: use L.
-  if (diameter_sq <= 1e-18 * length_scale_ * length_scale_)
-    diameter_sq = length_scale_ * length_scale_;
-  default_lambda_ = 8.0 / diameter_sq;
+  for (int k = 0; k < 16; ++k) fingerprint.add(home_(k));
+  fingerprint_ = fingerprint.value();
 }
 
 Eigen::VectorXd Robot::nominal_configuration() const {
@@ -196,17 +200,6 @@ bool Robot::within_limits(const Eigen::VectorXd& q, double slack) const {
     if (j.has_limits && (q[i] < j.lower - slack || q[i] > j.upper + slack)) return false;
   }
   return true;
-}
-
-void Robot::normalize(Eigen::VectorXd& q) const {
-  for (int i = 0; i < dof(); ++i) {
-    const Joint& j = joint(i);
-    if (j.is_continuous()) {
-      q[i] = wrap_angle(q[i]);
-    } else if (j.has_limits) {
-      q[i] = std::clamp(q[i], j.lower, j.upper);
-    }
-  }
 }
 
 void Robot::check_configuration(const Eigen::VectorXd& q, const char* what) const {
@@ -238,14 +231,6 @@ Robot Robot::scaled(double k, std::string length_unit) const {
   Eigen::Matrix4d home = home_;
   home.block<3, 1>(0, 3) *= k;
   return Robot(name_, std::move(joints), home, std::move(length_unit));
-}
-
-double wrap_angle(double angle) {
-  // Most angles are already in range, and std::remainder is slow.
-  if (angle > -kPi && angle <= kPi) return angle;
-  double a = std::remainder(angle, 2.0 * kPi);  // in [−π, π]
-  if (a <= -kPi) a += 2.0 * kPi;
-  return a;
 }
 
 }  // namespace screwik

@@ -35,20 +35,19 @@ void Solver::solve(const Objective& objective, const Eigen::VectorXd& seed,
                    const SolverOptions& options, Workspace& ws, SolveResult& result) const {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
+  if (ws.backends.size() != chain_.size()) {
+    result = SolveResult();
+    result.backend = name();
+    result.message = "the workspace was not made by solver '" + name() + "'";
+    return;
+  }
   const auto elapsed_ms = [&] {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   };
-  const std::optional<double> budget = options.solve.time_budget_ms;
-  // Each attempt gets what is left of the budget; the other options are the caller's.
-  SolveOptions& attempt_options = ws.options;
-  if (attempt_options.settings != options.solve.settings) {
-    attempt_options.settings = options.solve.settings;
-  }
-  attempt_options.tol_rot = options.solve.tol_rot;
-  attempt_options.tol_pos = options.solve.tol_pos;
-  attempt_options.max_iterations = options.solve.max_iterations;
-  attempt_options.lambda = options.solve.lambda;
-  attempt_options.record_trace = options.solve.record_trace;
+  const std::optional<double> budget = options.time_budget_ms;
+  // Each run gets what is left of the budget; the other options are the caller's.
+  RunOptions& run = ws.run;
+  run = options.run_options();
 
   ConfigurationSampler sampler(options.random_seed);
   double best_f = std::numeric_limits<double>::infinity();
@@ -71,11 +70,11 @@ void Solver::solve(const Objective& objective, const Eigen::VectorXd& seed,
           out_of_time = true;
           break;
         }
-        attempt_options.time_budget_ms = std::max(left, 0.0);
+        run.time_budget_ms = std::max(left, 0.0);
       } else {
-        attempt_options.time_budget_ms.reset();
+        run.time_budget_ms.reset();
       }
-      chain_[b]->solve(objective, ws.seed, attempt_options, *ws.backends[b], ws.attempt);
+      chain_[b]->solve(objective, ws.seed, run, *ws.backends[b], ws.attempt);
       iterations += ws.attempt.iterations;
       if (ws.attempt.status == SolveStatus::kInvalidInput) {
         result = ws.attempt;

@@ -5,7 +5,6 @@ namespace screwik {
 Workspace::Workspace(const Robot& robot)
     : joint_transforms(static_cast<std::size_t>(robot.dof()), Eigen::Matrix4d::Identity()),
       prefix(static_cast<std::size_t>(robot.dof()) + 1, Eigen::Matrix4d::Identity()),
-      space_screws(static_cast<std::size_t>(robot.dof()), Vector6d::Zero()),
-      suffix(static_cast<std::size_t>(robot.dof()), Eigen::Matrix4d::Identity()) {}
+      space_screws(static_cast<std::size_t>(robot.dof()), Vector6d::Zero()) {}
 
 }  // namespace screwik

@@ -105,6 +105,54 @@ TEST_F(CompareCommand, CsvAndMarkdownHaveOneRowPerBackend) {
   EXPECT_EQ(table_rows, 4) << "header, rule and two backends:\n" << md_run.out;
 }
 
+// The protocol (TRAC-IK's: 5 ms budget, restarts until it binds) is compare's own, not the
+// library's defaults, and every format says what it was.
+TEST_F(CompareCommand, EveryFormatStatesTheBudgetAndTheRestarts) {
+  const std::vector<std::string> common = {"compare", "--robot",    "3r",    "--targets",
+                                           "2",       "--backends", "niccd", "--format"};
+  for (const char* format : {"table", "markdown"}) {
+    std::vector<std::string> arguments = common;
+    arguments.emplace_back(format);
+    const ProcessResult run = run_screwik(arguments);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("5 ms budget"), std::string::npos) << format << ":\n" << run.out;
+    EXPECT_NE(run.out.find("up to 1000 restarts"), std::string::npos) << format << ":\n" << run.out;
+  }
+  std::vector<std::string> arguments = common;
+  arguments.emplace_back("json");
+  const ProcessResult run = run_screwik(arguments);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json doc = json::parse(run.out);
+  EXPECT_DOUBLE_EQ(doc.at("time_budget_ms").get<double>(), 5.0);
+  EXPECT_EQ(doc.at("max_restarts"), 1000);
+  EXPECT_EQ(doc.at("max_iterations"), 100);
+}
+
+// Compared side by side, a chain gets the unscoped settings and those scoped to its backends.
+TEST_F(CompareCommand, ScopedSettingTunesTheChainsThatHaveItsBackend) {
+  const std::vector<std::string> common = {"compare", "--robot",    "3r",       "--targets",
+                                           "2",       "--backends", "lm,niccd", "--format",
+                                           "json",    "--set"};
+  std::vector<std::string> scoped = common, unscoped = common, elsewhere = common;
+  scoped.emplace_back("niccd.max_inner=5");
+  unscoped.emplace_back("max_inner=5");
+  elsewhere.emplace_back("nr.stall_iterations=3");
+  const ProcessResult accepted = run_screwik(scoped);
+  ASSERT_EQ(accepted.exit_code, 0) << accepted.err;
+  EXPECT_EQ(json::parse(accepted.out).at("backends").size(), 2u);
+
+  const ProcessResult rejected = run_screwik(unscoped);
+  EXPECT_EQ(rejected.exit_code, 1);
+  EXPECT_TRUE(rejected.out.empty());
+  EXPECT_NE(rejected.err.find("'lm'"), std::string::npos) << rejected.err;
+  EXPECT_NE(rejected.err.find("max_inner"), std::string::npos) << rejected.err;
+
+  const ProcessResult absent = run_screwik(elsewhere);
+  EXPECT_EQ(absent.exit_code, 1);
+  EXPECT_TRUE(absent.out.empty());
+  EXPECT_NE(absent.err.find("'nr'"), std::string::npos) << absent.err;
+}
+
 TEST_F(CompareCommand, TargetsFileSetsTheTargets) {
   const Robot robot = builtin_robot("ur5");
   json targets = json::array();

@@ -24,6 +24,11 @@ TEST(PaperCommand, SmallRunWritesTheDataTheReportAndTheFigures) {
   if (!matplotlib) arguments.push_back("--no-plots");
   const ProcessResult run = run_screwik(arguments);
   ASSERT_EQ(run.exit_code, 0) << run.err;
+  // The protocol it ran with, set by the command and not by the library's defaults.
+  EXPECT_NE(run.out.find("protocol: "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("III 100 iterations, no restarts"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("IV warm starts, 100 iterations and 0 restarts"), std::string::npos)
+      << run.out;
 
   for (const char* csv : {"sim1_traces.csv", "sim2_traces.csv", "sim3_success.csv",
                           "sim4_trajectory.csv", "sim5_traces.csv"}) {
@@ -38,9 +43,9 @@ TEST(PaperCommand, SmallRunWritesTheDataTheReportAndTheFigures) {
   EXPECT_NE(read_file(dir / "sim3_success.csv").find("ur5,niccd,10,"), std::string::npos);
 
   const std::string report = read_file(dir / "report.md");
-  for (const char* text :
-       {"Simulation I", "Simulation II", "Simulation III", "Simulation IV", "Simulation V",
-        "| ur5 | ≈ 94.5 |", "| wam7r | ≈ 93.1 |", "5.7 ms", "5.8159 mm"}) {
+  for (const char* text : {"Simulation I", "Simulation II", "Simulation III", "Simulation IV",
+                           "Simulation V", "| ur5 | ≈ 94.5 |", "| wam7r | ≈ 93.1 |", "5.7 ms",
+                           "5.8159 mm", "at most 100 iterations, 0 restarts, no time budget"}) {
     EXPECT_NE(report.find(text), std::string::npos) << text << "\n" << report;
   }
   if (matplotlib) {

@@ -62,4 +62,15 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
+std::string help_default(const std::string& help, const std::string& option) {
+  for (const std::string& line : lines_of(help)) {
+    std::istringstream words(line);
+    std::string name, type;
+    if (!(words >> name >> type) || name != option) continue;
+    const std::size_t equals = type.rfind('=');
+    return equals == std::string::npos ? "" : type.substr(equals + 1);
+  }
+  return "";
+}
+
 }  // namespace screwik::test

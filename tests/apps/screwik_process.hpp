@@ -25,4 +25,8 @@ std::string read_file(const std::filesystem::path& path);
 // Lines of `text` without their line breaks.
 std::vector<std::string> lines_of(const std::string& text);
 
+// The default a command's --help shows for `option` ("--max-restarts INT=100" gives "100"), or
+// "" when it shows none.
+std::string help_default(const std::string& help, const std::string& option);
+
 }  // namespace screwik::test

@@ -13,6 +13,7 @@
 #include "screwik/pose_error.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/registry.hpp"
+#include "screwik/solver.hpp"
 #include "screwik_process.hpp"
 #include "support/random_robots.hpp"
 
@@ -133,6 +134,13 @@ TEST_F(SolveCommand, DefaultSolverWithItsRestartsReachesEveryReachableTarget) {
     restarted += results[k].at("restart").get<int>() > 0;
   }
   EXPECT_GT(restarted, 0) << "no target needed a restart: the test shows nothing";
+}
+
+TEST_F(SolveCommand, RestartsDefaultToTheLibrarys) {
+  const ProcessResult help = run_screwik({"solve", "--help"});
+  ASSERT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_EQ(help_default(help.out, "--max-restarts"), std::to_string(SolverOptions{}.max_restarts))
+      << help.out;
 }
 
 TEST_F(SolveCommand, TraceAndOutputFileAreWrittenWhenAsked) {
@@ -273,6 +281,50 @@ TEST_F(SolveCommand, UnknownBackendAndUnknownSettingFailNamingThem) {
   const ProcessResult setting = solve_file(document, {"--set", "bogus_key=1"});
   EXPECT_NE(setting.exit_code, 0);
   EXPECT_NE(setting.err.find("bogus_key"), std::string::npos) << setting.err;
+}
+
+// --set key=value goes to every backend of the chain, --set backend.key=value to that backend
+// only; either way the backend parses it when the solver is made, before any solve.
+TEST_F(SolveCommand, ScopedSettingGoesToItsBackendOnly) {
+  std::vector<Eigen::Matrix4d> poses;
+  const json document = reachable_targets(1, poses);
+  auto solve_chain = [&](const std::string& setting) {
+    const std::filesystem::path file = test_directory() / "targets.json";
+    write_file(file, document.dump());
+    return run_screwik({"solve", "--robot", "ur5", "--targets", file.string(), "--backend",
+                        "lm+niccd", "--set", setting});
+  };
+  const ProcessResult scoped = solve_chain("niccd.max_inner=5");
+  ASSERT_EQ(scoped.exit_code, 0) << scoped.err;
+  EXPECT_EQ(json::parse(scoped.out).at("backend"), "lm+niccd");
+
+  // Unscoped, lm gets it too, and lm has no max_inner.
+  const ProcessResult unscoped = solve_chain("max_inner=5");
+  EXPECT_EQ(unscoped.exit_code, 1);
+  EXPECT_TRUE(unscoped.out.empty());
+  EXPECT_EQ(lines_of(unscoped.err).size(), 1u) << unscoped.err;
+  EXPECT_NE(unscoped.err.find("'lm'"), std::string::npos) << unscoped.err;
+  EXPECT_NE(unscoped.err.find("max_inner"), std::string::npos) << unscoped.err;
+
+  // Scoped to lm, it goes to lm alone; scoped to niccd, its value reaches niccd.
+  const ProcessResult to_lm = solve_chain("lm.max_inner=5");
+  EXPECT_EQ(to_lm.exit_code, 1);
+  EXPECT_NE(to_lm.err.find("'lm'"), std::string::npos) << to_lm.err;
+  const ProcessResult bad_value = solve_chain("niccd.max_inner=0");
+  EXPECT_EQ(bad_value.exit_code, 1);
+  EXPECT_NE(bad_value.err.find("'niccd'"), std::string::npos) << bad_value.err;
+  EXPECT_NE(bad_value.err.find("max_inner"), std::string::npos) << bad_value.err;
+}
+
+TEST_F(SolveCommand, SettingScopedToABackendOutsideTheChainFailsNamingIt) {
+  std::vector<Eigen::Matrix4d> poses;
+  const ProcessResult run =
+      solve_file(reachable_targets(1, poses), {"--set", "nr.stall_iterations=3"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_TRUE(run.out.empty());
+  EXPECT_EQ(lines_of(run.err).size(), 1u) << run.err;
+  EXPECT_NE(run.err.find("'nr'"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("nr.stall_iterations"), std::string::npos) << run.err;
 }
 
 }  // namespace

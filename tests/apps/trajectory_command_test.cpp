@@ -111,6 +111,13 @@ TEST_F(TrajectoryCommand, LetterFOnUr5IsSolvedAtEveryPointWithoutBranchJumps) {
   EXPECT_NEAR(y_max - y_min, 120.0, 1e-3);
 }
 
+// Warm starts alone unless --max-restarts says otherwise, whatever the library's default.
+TEST_F(TrajectoryCommand, RestartsDefaultToNone) {
+  const ProcessResult help = run_screwik({"trajectory", "--help"});
+  ASSERT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_EQ(help_default(help.out, "--max-restarts"), "0") << help.out;
+}
+
 TEST_F(TrajectoryCommand, VelocitiesAreTheDerivativeOfThePositions) {
   const std::filesystem::path dir = test_directory();
   const ProcessResult run = run_screwik({"trajectory", "--robot", "ur5", "--duration-s", "2",

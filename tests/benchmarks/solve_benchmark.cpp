@@ -36,7 +36,7 @@ void Solve(benchmark::State& state, const std::string& backend_name,
   }
   const auto backend = make_backend(backend_name);
   const auto ws = backend->make_workspace(robot);
-  SolveOptions options;
+  RunOptions options;
   options.tol_rot = 1e-5;
   options.tol_pos = 0.01;
   SolveResult result;
@@ -100,8 +100,8 @@ void SolveMixedChains(benchmark::State& state, const std::string& chain, Toleran
   const std::vector<MixedChainProblem>& problems = mixed_chain_problems();
   SolverOptions options;
   const bool strict = tolerance == Tolerance::kStrict;
-  options.solve.tol_rot = strict ? 1e-9 : 1e-5;
-  options.solve.time_budget_ms = 5.0;
+  options.tol_rot = strict ? 1e-9 : 1e-5;
+  options.time_budget_ms = 5.0;
   options.max_restarts = 1000;
   SolveResult result;
   std::size_t k = 0;
@@ -110,7 +110,7 @@ void SolveMixedChains(benchmark::State& state, const std::string& chain, Toleran
     const MixedChainProblem& problem = problems[k++ % problems.size()];
     const Objective objective(problem.robot, problem.target);
     // Standard: 0.01 mm, the chains' lengths being in mm. Strict: 1e-9·L.
-    options.solve.tol_pos = strict ? 1e-9 * problem.robot.length_scale() : 0.01;
+    options.tol_pos = strict ? 1e-9 * problem.robot.length_scale() : 0.01;
     const auto workspace = solver->make_workspace(problem.robot);
     const Eigen::VectorXd seed = problem.robot.nominal_configuration();
     const auto start = std::chrono::steady_clock::now();

@@ -66,13 +66,6 @@ void evaluate_everything(const Robot& robot, const Objective& objective, const E
   objective.residual(ws, r);
   objective.residual_jacobian(ws, J);
   sink += objective.pose_error(ws).position;
-  compute_suffixes(robot, ws);
-  for (int i = 0; i < robot.dof(); ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    const JointFrame frame = objective.joint_frame(ws.prefix[k], ws.suffix[k]);
-    const JointCoefficients c = objective.joint_coefficients(i, frame);
-    sink += c.r1 + c.r2 + c.r3 + c.r4 + objective.joint_value(i, frame, q[i]);
-  }
   sink += objective.value(q, ws);
   sink += objective.value_and_gradient(q, ws, g);
   sink += objective.value_gradient_hessian(q, ws, g, H);

@@ -1,6 +1,6 @@
 // The IK objective f = RErr + λ·PErr (eq. 22): gradient, Hessian and residual Jacobian against
-// central finite differences; the per-joint decomposition (eqs. 28–37) and the single-joint updates
-// (eqs. 54–55, corrected per ERRATA.md 1–3) against the objective itself and dense 1-D scans.
+// central finite differences, and its lifetime rule: it refers to its robot, so it cannot be built
+// from a temporary one.
 #include "screwik/objective.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/finite_differences.hpp"
@@ -24,20 +25,14 @@ namespace screwik {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// Objective(load_robot("ur5"), target) would keep a pointer to a destroyed Robot.
+static_assert(!std::is_constructible_v<Objective, Robot, const Eigen::Matrix4d&>);
+static_assert(!std::is_constructible_v<Objective, Robot&&, const Eigen::Matrix4d&, double>);
+static_assert(std::is_constructible_v<Objective, const Robot&, const Eigen::Matrix4d&>);
+static_assert(std::is_constructible_v<Objective, Robot&, const Eigen::Matrix4d&, double>);
 // ‖analytic − finite difference‖ ≤ kTolerance · max(1, ‖analytic‖) (issue 2).
 constexpr double kTolerance = 1e-6;
-
-// Half the targets are reachable (FK of a random configuration), half are arbitrary poses within
-// the model's reach, so that both small and large residuals are covered.
-Eigen::Matrix4d random_target(const Robot& robot, std::mt19937_64& rng, int sample) {
-  if (sample % 2 == 0) return forward_kinematics(robot, test::random_configuration(robot, rng));
-  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
-  Eigen::Matrix4d target = Eigen::Matrix4d::Identity();
-  target.topLeftCorner<3, 3>() = test::random_rotation(rng);
-  target.topRightCorner<3, 1>() =
-      robot.length_scale() * Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng));
-  return target;
-}
 
 // Largest relative finite-difference errors seen for one robot.
 struct FiniteDifferenceErrors {
@@ -56,7 +51,7 @@ FiniteDifferenceErrors check_derivatives(const Robot& robot, std::mt19937_64& rn
   ResidualJacobian J(12, n), J_fd(12, n);
   FiniteDifferenceErrors worst;
   for (int sample = 0; sample < samples; ++sample) {
-    const Objective objective(robot, random_target(robot, rng, sample));
+    const Objective objective(robot, test::random_target(robot, rng, sample));
     const Eigen::VectorXd q = test::random_configuration(robot, rng);
     const auto value = [&](const Eigen::VectorXd& x) { return objective.value(x, probe); };
     const auto gradient = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
@@ -142,7 +137,7 @@ TEST(Objective, ValueIsRotationErrorPlusLambdaTimesPositionError) {
   const Robot robot = builtin_robot("stanford");
   Workspace ws(robot);
   for (int sample = 0; sample < 100; ++sample) {
-    const Eigen::Matrix4d target = random_target(robot, rng, sample);
+    const Eigen::Matrix4d target = test::random_target(robot, rng, sample);
     const Objective objective(robot, target, 0.37);
     const Eigen::Matrix4d& T =
         forward_kinematics(robot, test::random_configuration(robot, rng), ws);
@@ -181,7 +176,7 @@ TEST(Objective, ValueAndGradientVanishAtTheExactPaperGoal) {
 TEST(Objective, DerivativesOfAJointRangeAreTheSliceOfTheFullOnes) {
   std::mt19937_64 rng(44);
   const Robot robot = builtin_robot("wam7r");
-  const Objective objective(robot, random_target(robot, rng, 1));
+  const Objective objective(robot, test::random_target(robot, rng, 1));
   Workspace ws(robot);
   Eigen::VectorXd g(7), g_part(3);
   Eigen::MatrixXd H(7, 7), H_part(3, 3);
@@ -222,7 +217,7 @@ TEST(Objective, ValueIsUnitInvariantWithTheDefaultLambda) {
     Workspace ws(robot), ws_m(metres);
     Eigen::VectorXd g(robot.dof()), g_m(robot.dof());
     for (int sample = 0; sample < 100; ++sample) {
-      Eigen::Matrix4d target = random_target(robot, rng, sample);
+      Eigen::Matrix4d target = test::random_target(robot, rng, sample);
       Eigen::Matrix4d target_m = target;
       target_m.topRightCorner<3, 1>() *= k;
       const Eigen::VectorXd q = test::random_configuration(robot, rng);
@@ -241,172 +236,6 @@ TEST(Objective, ValueIsUnitInvariantWithTheDefaultLambda) {
       }
     }
   }
-}
-
-// --- The per-joint decomposition (eqs. 28–37) and the single-joint updates (eqs. 54–55). ---
-
-// ∂f/∂θ_i by eq. 33.
-double eq33(const JointCoefficients& c, double theta) {
-  return c.r1 * std::cos(theta) - c.r2 * std::sin(theta) + c.r3 * theta + c.r4;
-}
-
-TEST(Objective, JointDecompositionReproducesValueAndGradient) {
-  std::mt19937_64 rng(46);
-  std::vector<Robot> robots;
-  for (const std::string& name : builtin_robot_names()) robots.push_back(builtin_robot(name));
-  for (int k = 0; k < 50; ++k) robots.push_back(test::random_chain(rng));
-  for (const Robot& robot : robots) {
-    Workspace ws(robot);
-    Eigen::VectorXd g(robot.dof());
-    for (int sample = 0; sample < 20; ++sample) {
-      const Objective objective(robot, random_target(robot, rng, sample));
-      const Eigen::VectorXd q = test::random_configuration(robot, rng);
-      const double f = objective.value_and_gradient(q, ws, g);
-      compute_suffixes(robot, ws);
-      for (int i = 0; i < robot.dof(); ++i) {
-        const std::size_t k = static_cast<std::size_t>(i);
-        const JointFrame frame = objective.joint_frame(ws.prefix[k], ws.suffix[k]);
-        EXPECT_NEAR(objective.joint_value(i, frame, q[i]), f, 1e-12 * std::max(1.0, f))
-            << robot.name() << " joint " << i + 1;  // eq. 28 = eq. 22
-        const JointCoefficients c = objective.joint_coefficients(i, frame);
-        const double scale =
-            std::abs(c.r1) + std::abs(c.r2) + std::abs(c.r3 * q[i]) + std::abs(c.r4);
-        EXPECT_NEAR(eq33(c, q[i]), g[i], 1e-10 * std::max(1.0, scale))
-            << robot.name() << " joint " << i + 1;
-        if (robot.joint(i).is_revolute()) {
-          EXPECT_EQ(c.r3, 0.0);
-          EXPECT_EQ(c.r4, 0.0);
-        } else {
-          EXPECT_EQ(c.r1, 0.0);
-          EXPECT_EQ(c.r2, 0.0);
-          EXPECT_NEAR(c.r3, 2.0 * objective.lambda(), 1e-15 * objective.lambda());  // eq. 41
-        }
-      }
-    }
-  }
-}
-
-// Eq. 55: along a revolute joint f = C + r1 sin θ + r2 cos θ, minimised at atan2(−r1, −r2), where
-// f'' = ρ = √(r1² + r2²) (ERRATA.md 3). Compared with a dense scan of eq. 28 over a full turn.
-TEST(Objective, RevoluteUpdateEq55IsTheGlobalMinimiserAlongTheJoint) {
-  std::mt19937_64 rng(47);
-  constexpr int kScan = 1024, kFine = 32;
-  int checked = 0;
-  for (const char* name : {"3r", "scara", "ur5", "stanford", "wam7r"}) {
-    const Robot robot = builtin_robot(name);
-    Workspace ws(robot);
-    for (int sample = 0; sample < 30; ++sample) {
-      const Objective objective(robot, random_target(robot, rng, sample));
-      forward_kinematics(robot, test::random_configuration(robot, rng), ws);
-      compute_suffixes(robot, ws);
-      for (int i = 0; i < robot.dof(); ++i) {
-        if (!robot.joint(i).is_revolute()) continue;
-        const std::size_t k = static_cast<std::size_t>(i);
-        const JointFrame frame = objective.joint_frame(ws.prefix[k], ws.suffix[k]);
-        const JointCoefficients c = objective.joint_coefficients(i, frame);
-        const double rho = std::hypot(c.r1, c.r2);
-        const double best = std::atan2(-c.r1, -c.r2);
-        const double f_best = objective.joint_value(i, frame, best);
-        // A coarse scan over the full turn, then a fine one around its best point.
-        const double step = 2 * kPi / kScan;
-        double scan_min = objective.joint_value(i, frame, -kPi);
-        double scan_best = -kPi;
-        for (int s = 1; s < kScan; ++s) {
-          const double theta = -kPi + step * s;
-          const double f = objective.joint_value(i, frame, theta);
-          if (f < scan_min) {
-            scan_min = f;
-            scan_best = theta;
-          }
-        }
-        for (int s = -kFine; s <= kFine; ++s) {
-          scan_min =
-              std::min(scan_min, objective.joint_value(i, frame, scan_best + step * s / kFine));
-        }
-        EXPECT_LE(f_best, scan_min + 1e-12 * (1.0 + f_best)) << name << " joint " << i + 1;
-        EXPECT_NEAR(eq33(c, best), 0.0, 1e-12 * (1.0 + rho)) << name << " joint " << i + 1;
-        const double h = 1e-3;
-        const double curvature = (objective.joint_value(i, frame, best + h) - 2.0 * f_best +
-                                  objective.joint_value(i, frame, best - h)) /
-                                 (h * h);
-        EXPECT_NEAR(curvature, rho, 1e-5 * std::max(1.0, rho)) << name << " joint " << i + 1;
-        ++checked;
-      }
-    }
-  }
-  EXPECT_GT(checked, 500);
-}
-
-// Along a prismatic joint f(θ) = f(θ*) + λ(θ − θ*)² with θ* = (P_t − P_a)ᵀv (ERRATA.md 2): the
-// update is the exact minimiser. The printed eq. 54, λ(P_t − P_a)ᵀv, is not.
-TEST(Objective, PrismaticUpdateIsTheExactMinimiserAndPrintedEq54IsNot) {
-  std::mt19937_64 rng(48);
-  std::uniform_real_distribution<double> offset(-300.0, 300.0);
-  int checked = 0, printed_misses = 0;
-  for (const char* name : {"scara", "3p", "stanford"}) {
-    const Robot robot = builtin_robot(name);
-    Workspace ws(robot);
-    for (int sample = 0; sample < 50; ++sample) {
-      const Objective objective(robot, random_target(robot, rng, sample));
-      forward_kinematics(robot, test::random_configuration(robot, rng), ws);
-      compute_suffixes(robot, ws);
-      for (int i = 0; i < robot.dof(); ++i) {
-        const Joint& joint = robot.joint(i);
-        if (!joint.is_prismatic()) continue;
-        const std::size_t k = static_cast<std::size_t>(i);
-        const JointFrame frame = objective.joint_frame(ws.prefix[k], ws.suffix[k]);
-        const double best = (frame.P_t - frame.P_a).dot(joint.v);
-        const double f_best = objective.joint_value(i, frame, best);
-        for (int s = 0; s < 20; ++s) {
-          const double theta = best + offset(rng);
-          const double rise = objective.lambda() * (theta - best) * (theta - best);
-          EXPECT_NEAR(objective.joint_value(i, frame, theta) - f_best, rise,
-                      1e-10 * std::max(1.0, f_best + rise))
-              << name << " joint " << i + 1;
-        }
-        const double printed = objective.lambda() * (frame.P_t - frame.P_a).dot(joint.v);
-        printed_misses += std::abs(printed - best) > 1.0;  // more than 1 mm from the minimiser
-        ++checked;
-      }
-    }
-  }
-  EXPECT_GT(checked, 200);
-  EXPECT_GT(printed_misses, 0.9 * checked);
-}
-
-// ERRATA.md 1: eq. 38 as printed, 2(θ + λ(P_a − P_t)ᵀv), lacks λ on θ; the corrected
-// 2λ(θ + (P_a − P_t)ᵀv) agrees with finite differences at the paper's λ ≈ 2e-6 mm⁻².
-TEST(Objective, CorrectedPrismaticGradientMatchesFiniteDifferencesAndPrintedEq38DoesNot) {
-  std::mt19937_64 rng(49);
-  int checked = 0, printed_fails = 0;
-  for (const char* name : {"scara", "3p", "stanford"}) {
-    const Robot robot = builtin_robot(name);
-    Workspace ws(robot), probe(robot);
-    for (int sample = 0; sample < 50; ++sample) {
-      const Objective objective(robot, random_target(robot, rng, sample));
-      const auto value = [&](const Eigen::VectorXd& x) { return objective.value(x, probe); };
-      const Eigen::VectorXd q = test::random_configuration(robot, rng);
-      forward_kinematics(robot, q, ws);
-      compute_suffixes(robot, ws);
-      for (int i = 0; i < robot.dof(); ++i) {
-        const Joint& joint = robot.joint(i);
-        if (!joint.is_prismatic()) continue;
-        const std::size_t k = static_cast<std::size_t>(i);
-        const JointFrame frame = objective.joint_frame(ws.prefix[k], ws.suffix[k]);
-        const double lambda = objective.lambda();
-        const double fd =
-            test::central_difference(value, q, i, test::finite_difference_step(robot, i));
-        const double corrected = 2.0 * lambda * (q[i] + (frame.P_a - frame.P_t).dot(joint.v));
-        const double printed = 2.0 * (q[i] + lambda * (frame.P_a - frame.P_t).dot(joint.v));
-        const double bound = kTolerance * std::max(1.0, std::abs(fd));
-        EXPECT_NEAR(corrected, fd, bound) << name << " joint " << i + 1;
-        printed_fails += std::abs(printed - fd) > bound;
-        ++checked;
-      }
-    }
-  }
-  EXPECT_GT(checked, 200);
-  EXPECT_GT(printed_fails, 0.99 * checked);
 }
 
 }  // namespace

@@ -105,22 +105,6 @@ TEST(ProductOfExponentials, ForwardKinematicsIsTheProductOfMatrixExponentials) {
   }
 }
 
-// prefix[i] e^{[S_i]θ_i} suffix[i] = T for every i: the split of eqs. 28–32.
-TEST(ProductOfExponentials, PrefixJointAndSuffixComposeToThePose) {
-  std::mt19937_64 rng(34);
-  for (const Robot& robot : paper_and_random_robots(50, 35)) {
-    Workspace ws(robot);
-    const Eigen::Matrix4d T = forward_kinematics(robot, test::random_configuration(robot, rng), ws);
-    compute_suffixes(robot, ws);
-    for (int i = 0; i < robot.dof(); ++i) {
-      const std::size_t k = static_cast<std::size_t>(i);
-      const Eigen::Matrix4d composed = ws.prefix[k] * ws.joint_transforms[k] * ws.suffix[k];
-      EXPECT_LE((composed - T).norm(), 1e-12 * robot.length_scale()) << robot.name() << " " << i;
-    }
-    EXPECT_EQ(ws.prefix.front(), Eigen::Matrix4d::Identity());
-  }
-}
-
 // Column i of J_s is the space twist S'_i with [S'_i] = (∂T/∂θ_i) T⁻¹ (Modern Robotics §5.1.1).
 TEST(ProductOfExponentials, SpaceJacobianMatchesFiniteDifferencesOfForwardKinematics) {
   std::mt19937_64 rng(36);

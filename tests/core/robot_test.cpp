@@ -1,5 +1,5 @@
 // The robot model: validation (each error names the joint and the field), the length scale L,
-// λ of eq. 75 and its unit invariance, and the configuration helpers.
+// λ of eq. 75 and its unit invariance, the fingerprint, and the configuration checks.
 #include "screwik/robot.hpp"
 
 #include <gtest/gtest.h>
@@ -254,38 +254,22 @@ TEST(Robot, WithinLimitsChecksSizeFinitenessAndEveryBound) {
   EXPECT_FALSE(robot.within_limits(Eigen::Vector2d(0.0, 0.0)));
 }
 
-TEST(Robot, WrapAngleMapsOntoMinusPiExclusiveToPiInclusive) {
-  EXPECT_EQ(wrap_angle(kPi), kPi);
-  EXPECT_EQ(wrap_angle(-kPi), kPi);
-  EXPECT_EQ(wrap_angle(3 * kPi), kPi);
-  EXPECT_EQ(wrap_angle(-3 * kPi), kPi);
-  EXPECT_EQ(wrap_angle(0.0), 0.0);
-  std::mt19937_64 rng(22);
-  std::uniform_real_distribution<double> angle(-100.0, 100.0);
-  for (int k = 0; k < 1000; ++k) {
-    const double a = angle(rng);
-    const double w = wrap_angle(a);
-    EXPECT_GT(w, -kPi);
-    EXPECT_LE(w, kPi);
-    const double turns = (a - w) / (2 * kPi);
-    EXPECT_NEAR(turns, std::round(turns), 1e-13) << a;
+// Two robots with the same joint count are told apart by content; the name does not count.
+TEST(Robot, FingerprintDependsOnTheChainNotOnItsName) {
+  const Robot robot = make_robot(valid_joints());
+  EXPECT_EQ(Robot("another name", valid_joints(), valid_home(), "m").fingerprint(),
+            robot.fingerprint());
+  std::vector<Joint> limited = valid_joints();
+  limited[0].with_limits(-1.0, 1.0);
+  std::vector<Joint> tilted = valid_joints();
+  tilted[2].v = Eigen::Vector3d::UnitY();
+  Eigen::Matrix4d longer = valid_home();
+  longer(0, 3) += 1e-9;
+  for (const Robot& other : {make_robot(limited), make_robot(tilted),
+                             make_robot(valid_joints(), longer), robot.scaled(2.0, "mm")}) {
+    EXPECT_NE(other.fingerprint(), robot.fingerprint()) << other.name();
   }
-}
-
-TEST(Robot, NormalizeWrapsContinuousJointsAndClampsLimitedOnes) {
-  std::vector<Joint> joints = valid_joints();
-  joints.push_back(Joint::revolute("theta4", Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero())
-                       .with_limits(-4.0, 4.0));
-  joints.push_back(Joint::prismatic("d5", Eigen::Vector3d::UnitY()));
-  const Robot robot = make_robot(joints);
-  Eigen::VectorXd q(5);
-  q << 7.0, -kPi, 250.0, 3.5, -1e4;
-  robot.normalize(q);
-  EXPECT_NEAR(q[0], 7.0 - 2 * kPi, 1e-15);
-  EXPECT_EQ(q[1], kPi);    // continuous: −π wraps to π
-  EXPECT_EQ(q[2], 200.0);  // clamped to its upper limit
-  EXPECT_EQ(q[3], 3.5);    // a limited revolute joint is clamped, not wrapped
-  EXPECT_EQ(q[4], -1e4);   // a prismatic joint without limits is left alone
+  EXPECT_NE(builtin_robot("ur5").fingerprint(), builtin_robot("wam7r").fingerprint());
 }
 
 TEST(Robot, CheckConfigurationSaysHowManyJointsTheRobotHas) {

@@ -7,7 +7,7 @@ foreach(var BUILD_DIR CONSUMER_SOURCE WORK_DIR GENERATOR BUILD_TYPE CXX_COMPILER
 endforeach()
 
 # The backends each library registers (issues 3 and 4).
-set(backends_of_niccd nr ccd iccd niccd lm)
+set(backends_of_native nr ccd iccd niccd lm)
 set(backends_of_ceres ceres-lm ceres-dogleg)
 set(backends_of_nlopt nlopt-lbfgs nlopt-slsqp nlopt-tnewton)
 set(backends_of_kdl kdl-nr-jl kdl-lma)
@@ -27,6 +27,11 @@ run("consumer configure" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/b
     -G ${GENERATOR} -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
     -DCMAKE_PREFIX_PATH=${prefix})
 run("consumer build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run("native consumer run" ${WORK_DIR}/build/screwik_native_consumer)
+string(FIND "${output}" "native solve: converged" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the native-only consumer's solve did not converge:\n${output}")
+endif()
 run("consumer run" ${WORK_DIR}/build/screwik_consumer)
 message(STATUS "consumer output:\n${output}")
 

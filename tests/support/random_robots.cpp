@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "screwik/product_of_exponentials.hpp"
+
 namespace screwik::test {
 namespace {
 
@@ -72,6 +74,16 @@ Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng) {
     q[i] = lo + (hi - lo) * unit(rng);
   }
   return q;
+}
+
+Eigen::Matrix4d random_target(const Robot& robot, std::mt19937_64& rng, int sample) {
+  if (sample % 2 == 0) return forward_kinematics(robot, random_configuration(robot, rng));
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  Eigen::Matrix4d target = Eigen::Matrix4d::Identity();
+  target.topLeftCorner<3, 3>() = random_rotation(rng);
+  target.topRightCorner<3, 1>() =
+      robot.length_scale() * Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng));
+  return target;
 }
 
 }  // namespace screwik::test

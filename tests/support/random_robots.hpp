@@ -26,6 +26,11 @@ Robot random_chain(std::mt19937_64& rng, const RandomChainOptions& options = {})
 // Θ uniformly within the limits; revolute joints without limits in (−π, π].
 Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng);
 
+// Half the time (even `sample`) a reachable target, FK of a random configuration; otherwise an
+// arbitrary pose within the model's reach (a random rotation, a position within ±L per axis), so
+// that both small and large residuals are covered.
+Eigen::Matrix4d random_target(const Robot& robot, std::mt19937_64& rng, int sample);
+
 // A random rotation (uniform on SO(3)).
 Eigen::Matrix3d random_rotation(std::mt19937_64& rng);
 

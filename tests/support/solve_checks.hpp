@@ -9,8 +9,8 @@
 namespace screwik::test {
 
 // The standard tolerance of BENCHMARK.md for the paper's models (mm).
-inline SolveOptions standard_options(int max_iterations) {
-  SolveOptions options;
+inline RunOptions standard_options(int max_iterations) {
+  RunOptions options;
   options.tol_rot = 1e-5;
   options.tol_pos = 0.01;
   options.max_iterations = max_iterations;
@@ -19,7 +19,7 @@ inline SolveOptions standard_options(int max_iterations) {
 
 // Whether FK of the returned Θ reaches the target within the tolerances (limits not checked).
 inline bool reaches_pose(const Objective& objective, const SolveResult& result,
-                         const SolveOptions& options) {
+                         const RunOptions& options) {
   const Robot& robot = objective.robot();
   const PoseError error = pose_error(forward_kinematics(robot, result.q), objective.target());
   return error.rotation <= options.tol_rot && error.position <= options.position_tolerance(robot);
@@ -27,7 +27,7 @@ inline bool reaches_pose(const Objective& objective, const SolveResult& result,
 
 // Whether FK of the returned Θ reaches the target within the tolerances and the limits.
 inline bool reaches(const Objective& objective, const SolveResult& result,
-                    const SolveOptions& options) {
+                    const RunOptions& options) {
   return objective.robot().within_limits(result.q) && reaches_pose(objective, result, options);
 }
 

@@ -10,7 +10,7 @@ PoseResidual::PoseResidual(const Robot& robot)
   mutable_parameter_block_sizes()->push_back(robot.dof());
 }
 
-void PoseResidual::set_objective(const Objective& objective) {
+void PoseResidual::bind(const Objective& objective) {
   objective_ = &objective;
   has_last_ = false;
 }

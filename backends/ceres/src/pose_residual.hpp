@@ -21,8 +21,10 @@ class PoseResidual final : public ceres::CostFunction {
  public:
   explicit PoseResidual(const Robot& robot);
 
-  // The objective of the solve about to run (its robot must have the same dof).
-  void set_objective(const Objective& objective);
+  // The objective of the run about to start (its robot must have the same dof), evaluated until
+  // unbind(): the residual refers to it only for the duration of one run.
+  void bind(const Objective& objective);
+  void unbind() { objective_ = nullptr; }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;

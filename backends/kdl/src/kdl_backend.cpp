@@ -5,14 +5,14 @@
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 #include <limits>
-#include <map>
 #include <memory>
 #include <numbers>
-#include <string>
+#include <string_view>
 
 #include "kdl_chain.hpp"
+#include "screwik/backend_support.hpp"
 #include "screwik/backends/kdl.hpp"
-#include "screwik/error.hpp"
+#include "screwik/joint_configuration.hpp"
 #include "screwik/product_of_exponentials.hpp"
 
 namespace screwik::kdl_backend {
@@ -23,17 +23,8 @@ enum class Method { kNrJl, kLma };
 // KDL LMA's default task-space weight on the rotation (position weight 1).
 constexpr double kLmaRotationWeight = 0.01;
 
-int read_slice_iterations(const std::string& backend,
-                          const std::map<std::string, std::string>& given) {
-  const Settings settings(backend, given);
-  settings.allow_only({"slice_iterations"});
-  const int slice = settings.integer("slice_iterations", 50);
-  if (slice < 1) {
-    throw InputError("backend '" + backend + "': setting 'slice_iterations' must be >= 1, got " +
-                     std::to_string(slice));
-  }
-  return slice;
-}
+// The trace's step kind of an NR_JL slice (the label of the native nr's pseudoinverse step).
+constexpr StepKind kPseudoinverseStep{"jacobian_pinv"};
 
 // NR_JL does not say how many iterations it ran; it runs one forward kinematics per iteration,
 // so counting those does.
@@ -86,12 +77,11 @@ struct SliceOutcome {
 class KdlWorkspace : public BackendWorkspace {
  public:
   explicit KdlWorkspace(const Robot& robot)
-      : length_factor(metres_per_unit(robot)),
+      : BackendWorkspace(robot),
+        length_factor(metres_per_model_unit(robot)),
         chain(to_kdl_chain(robot, length_factor)),
-        kinematics(robot),
         q_in(robot.dof()),
-        q_out(robot.dof()),
-        q(robot.dof()) {}
+        q_out(robot.dof()) {}
 
   // Runs at most `max_iterations` iterations from q_in towards `target`, leaving the last iterate
   // in q_out.
@@ -100,9 +90,7 @@ class KdlWorkspace : public BackendWorkspace {
 
   const double length_factor;  // metres per model unit
   const KDL::Chain chain;      // the KDL solvers hold references to it
-  Workspace kinematics;
   KDL::JntArray q_in, q_out;
-  Eigen::VectorXd q;
 };
 
 class NrJlWorkspace final : public KdlWorkspace {
@@ -189,23 +177,25 @@ void turn_into_limits(const Robot& robot, Eigen::VectorXd& q) {
 
 class KdlBackend final : public Backend {
  public:
-  KdlBackend(std::string name, std::string description, Method method)
-      : name_(std::move(name)), description_(std::move(description)), method_(method) {}
-
-  std::string name() const override { return name_; }
-  std::string description() const override { return description_; }
-
-  void check_settings(const std::map<std::string, std::string>& settings) const override {
-    read_slice_iterations(name_, settings);
+  KdlBackend(const BackendInfo& info, const BackendOptions& options, Method method)
+      : Backend(info),
+        parameters_(resolve_options<KdlOptions>(info, options, "KdlOptions",
+                                                [](SettingsReader& s, KdlOptions& o) {
+                                                  s.integer("slice_iterations", o.slice_iterations);
+                                                })),
+        method_(method) {
+    require_option(name(), parameters_.slice_iterations >= 1, "slice_iterations", ">= 1",
+                   parameters_.slice_iterations);
   }
 
-  std::unique_ptr<BackendWorkspace> make_workspace(const Robot& robot) const override {
+ protected:
+  std::unique_ptr<BackendWorkspace> create_workspace(const Robot& robot) const override {
     if (method_ == Method::kNrJl) return std::make_unique<NrJlWorkspace>(robot);
     return std::make_unique<LmaWorkspace>(robot);
   }
 
-  void solve(const Objective& given, const Eigen::VectorXd& seed, const SolveOptions& options,
-             BackendWorkspace& workspace, SolveResult& result) const override;
+  RunEnd run(const Objective& objective, const Eigen::VectorXd& seed, const RunOptions& options,
+             BackendWorkspace& workspace, SolveMonitor& monitor, Eigen::VectorXd& q) const override;
 
  private:
   // KDL's eps (in metres and radians) that implies Err_R ≤ tol_rot and Err_P ≤ tol_pos.
@@ -216,44 +206,27 @@ class KdlBackend final : public Backend {
     return std::min(tol_pos_m, kLmaRotationWeight * tol_rot / std::sqrt(2.0));
   }
 
-  std::string name_, description_;
+  KdlOptions parameters_;
   Method method_;
 };
 
-void KdlBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
-                       const SolveOptions& options, BackendWorkspace& workspace,
-                       SolveResult& result) const {
-  result.backend = name_;
-  const Objective objective = objective_with_options(given, options);
-  SolveMonitor monitor(objective, options, result);
-  if (!monitor.accept_seed_and_lambda(seed)) return;
-  auto* ws = monitor.accept_workspace<KdlWorkspace>(workspace, name_, [&](const KdlWorkspace& own) {
-    const bool right_kind = method_ == Method::kNrJl
-                                ? dynamic_cast<const NrJlWorkspace*>(&own) != nullptr
-                                : dynamic_cast<const LmaWorkspace*>(&own) != nullptr;
-    return right_kind && own.q.size() == seed.size();
-  });
-  if (ws == nullptr) return;
-  int slice_iterations = 0;
-  if (!monitor.accept_settings(
-          [&] { slice_iterations = read_slice_iterations(name_, options.settings); }))
-    return;
-
+RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
+                       const RunOptions& options, BackendWorkspace& workspace,
+                       SolveMonitor& monitor, Eigen::VectorXd& q) const {
+  auto& ws = static_cast<KdlWorkspace&>(workspace);
   const Robot& robot = objective.robot();
-  const double k = ws->length_factor;
+  const double k = ws.length_factor;
   const KDL::Frame target = to_kdl_frame(objective.target(), k);
   const double eps = kdl_eps(monitor.tol_rot(), monitor.tol_pos() * k);
-  const StepKind step =
-      method_ == Method::kNrJl ? StepKind::kJacobianPseudoinverse : StepKind::kOther;
-  Eigen::VectorXd& q = ws->q;
+  const StepKind step = method_ == Method::kNrJl ? kPseudoinverseStep : steps::kOther;
   q = seed;
-  robot.normalize(q);
+  normalize(robot, q);
 
-  PoseError error = objective.pose_error(q, ws->kinematics);
-  monitor.record(0, objective.value(ws->kinematics), error, StepKind::kNone);
+  PoseError error = objective.pose_error(q, ws.kinematics);
+  monitor.record(0, objective.value(ws.kinematics), error, steps::kNone);
   int iterations = 0;
   SolveStatus status = SolveStatus::kLocalMinimum;
-  std::string message;
+  std::string_view message;
   while (true) {
     if (monitor.converged(error)) {
       status = SolveStatus::kConverged;
@@ -267,14 +240,14 @@ void KdlBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
       status = SolveStatus::kIterationLimit;
       break;
     }
-    const int slice = std::min(slice_iterations, options.max_iterations - iterations);
-    to_kdl_joints(robot, q, k, ws->q_in);
-    const SliceOutcome outcome = ws->run_slice(target, static_cast<unsigned>(slice), eps);
+    const int slice = std::min(parameters_.slice_iterations, options.max_iterations - iterations);
+    to_kdl_joints(robot, q, k, ws.q_in);
+    const SliceOutcome outcome = ws.run_slice(target, static_cast<unsigned>(slice), eps);
     iterations += outcome.iterations;
-    from_kdl_joints(robot, ws->q_out, k, q);
-    error = objective.pose_error(q, ws->kinematics);
-    monitor.record(iterations, objective.value(ws->kinematics), error, step);
-    if (monitor.converged(error)) continue;  // the loop's first test ends the solve
+    from_kdl_joints(robot, ws.q_out, k, q);
+    error = objective.pose_error(q, ws.kinematics);
+    monitor.record(iterations, objective.value(ws.kinematics), error, step);
+    if (monitor.converged(error)) continue;  // the loop's first test ends the run
     if (outcome.code == KDL::SolverI::E_NOERROR) {
       message =
           "KDL met its eps but the eq-77 errors are above tolerance (KDL reads rotations below "
@@ -282,10 +255,10 @@ void KdlBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
       break;
     }
     if (outcome.code != KDL::SolverI::E_MAX_ITERATIONS_EXCEEDED) {
-      message = ws->describe(outcome.code);
+      message = ws.describe(outcome.code);
       break;
     }
-    if (ws->q_out.data == ws->q_in.data) {
+    if (ws.q_out.data == ws.q_in.data) {
       message = "no progress in a whole slice (stalled against the joint limits)";
       break;
     }
@@ -295,7 +268,7 @@ void KdlBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
     status = SolveStatus::kLocalMinimum;
     message = "converged outside the joint limits (KDL's LMA does not handle them)";
   }
-  monitor.finish(q, iterations, status, ws->kinematics, message.c_str());
+  return {status, iterations, message};
 }
 
 }  // namespace
@@ -304,12 +277,12 @@ void KdlBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
 namespace screwik {
 
 void register_kdl_backends(BackendRegistry& registry) {
-  registry.add_named<kdl_backend::KdlBackend>(
+  registry.add<kdl_backend::KdlBackend>(
       "kdl-nr-jl",
       "Orocos KDL ChainIkSolverPos_NR_JL: Newton-Raphson with pseudoinverse, clamped "
       "to the joint limits",
       kdl_backend::Method::kNrJl);
-  registry.add_named<kdl_backend::KdlBackend>(
+  registry.add<kdl_backend::KdlBackend>(
       "kdl-lma",
       "Orocos KDL ChainIkSolverPos_LMA: Levenberg-Marquardt, ignores joint limits "
       "(reported as a failure)",

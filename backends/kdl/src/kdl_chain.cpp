@@ -3,6 +3,8 @@
 #include <kdl/joint.hpp>
 #include <kdl/segment.hpp>
 
+#include "screwik/length_unit.hpp"
+
 namespace screwik::kdl_backend {
 namespace {
 
@@ -10,13 +12,8 @@ KDL::Vector to_kdl_vector(const Eigen::Vector3d& v) { return KDL::Vector(v.x(), 
 
 }  // namespace
 
-double metres_per_unit(const Robot& robot) {
-  const std::string& unit = robot.length_unit();
-  if (unit == "m") return 1.0;
-  if (unit == "cm") return 1e-2;
-  if (unit == "mm") return 1e-3;
-  if (unit == "in") return 0.0254;
-  return 1.0 / robot.length_scale();
+double metres_per_model_unit(const Robot& robot) {
+  return metres_per_unit(robot.length_unit()).value_or(1.0 / robot.length_scale());
 }
 
 KDL::Chain to_kdl_chain(const Robot& robot, double scale) {

@@ -8,8 +8,8 @@
 // is e^{[S_i]θ}·tip, so the chain's forward kinematics is e^{[S_1]θ_1}…e^{[S_n]θ_n} M: each
 // joint's frame is the product of the previous segments' frames, exactly as in eq. 1.
 //
-// Lengths are multiplied by `scale` (the KDL backends convert to metres, see metres_per_unit),
-// and prismatic joint values with them.
+// Lengths are multiplied by `scale` (the KDL backends convert to metres, see
+// metres_per_model_unit), and prismatic joint values with them.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,10 +21,10 @@
 
 namespace screwik::kdl_backend {
 
-// Metres per model length unit: 1 for "m", 1e-2 for "cm", 1e-3 for "mm", 0.0254 for "in". A model
-// without a known unit is scaled by 1/L (Robot::length_scale) to the size of a metre-sized arm,
-// the size KDL's LMA weights and tolerances are made for.
-double metres_per_unit(const Robot& robot);
+// Metres per model length unit, for a model whose unit screwik knows (metres_per_unit,
+// length_unit.hpp). A model without a known unit is scaled by 1/L (Robot::length_scale) to the
+// size of a metre-sized arm, the size KDL's LMA weights and tolerances are made for.
+double metres_per_model_unit(const Robot& robot);
 
 KDL::Chain to_kdl_chain(const Robot& robot, double scale);
 

@@ -5,15 +5,15 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <map>
+#include <limits>
 #include <memory>
 #include <new>
 #include <numbers>
 #include <string>
-#include <utility>
 
+#include "screwik/backend_support.hpp"
 #include "screwik/backends/nlopt.hpp"
-#include "screwik/error.hpp"
+#include "screwik/joint_configuration.hpp"
 #include "screwik/product_of_exponentials.hpp"
 
 namespace screwik::nlopt_backend {
@@ -24,53 +24,25 @@ struct Algorithm {
   nlopt_algorithm id;
   // |bound| on continuous joints: HUGE_VAL for none.
   double continuous_bound;
-  // The factor on f handed to NLopt.
+  // The factor on f handed to NLopt when NloptOptions::objective_scale is unset.
   double objective_scale;
 };
 
-struct NloptSettings {
-  double ftol_rel = 1e-14;
-  double xtol_rel = 1e-14;
-  double objective_scale = 1.0;
-};
-
-NloptSettings read_settings(const std::string& backend, const Algorithm& algorithm,
-                            const std::map<std::string, std::string>& given) {
-  const Settings settings(backend, given);
-  settings.allow_only({"ftol_rel", "xtol_rel", "objective_scale"});
-  NloptSettings out;
-  out.ftol_rel = settings.number("ftol_rel", out.ftol_rel);
-  out.xtol_rel = settings.number("xtol_rel", out.xtol_rel);
-  out.objective_scale = settings.number("objective_scale", algorithm.objective_scale);
-  for (const auto& [key, value] :
-       {std::pair{"ftol_rel", out.ftol_rel}, {"xtol_rel", out.xtol_rel}}) {
-    if (value < 0.0) {
-      throw InputError("backend '" + backend + "': setting '" + key + "' must be >= 0, got " +
-                       std::to_string(value));
-    }
-  }
-  if (!(out.objective_scale > 0.0)) {
-    throw InputError("backend '" + backend + "': setting 'objective_scale' must be > 0, got " +
-                     std::to_string(out.objective_scale));
-  }
-  return out;
-}
-
 // L-BFGS memory (NLopt's vector storage). NLopt's default sizes it from a 10 MB budget, and
-// allocates and clears all of it on every solve.
+// allocates and clears all of it on every run.
 constexpr unsigned kVectorStorage = 10;
 
 enum class StopReason { kNone, kConverged, kTimeLimit, kIterationLimit };
 
 double evaluate(unsigned n, const double* x, double* gradient, void* data);
 
-// Scratch space of one solve, and NLopt's optimiser object, which is not thread-safe (one per
+// Scratch space of one run, and NLopt's optimiser object, which is not thread-safe (one per
 // workspace, so one per thread).
 class NloptWorkspace final : public BackendWorkspace {
  public:
   NloptWorkspace(const Robot& robot, nlopt_algorithm algorithm)
-      : opt(nlopt_create(algorithm, static_cast<unsigned>(robot.dof()))),
-        kinematics(robot),
+      : BackendWorkspace(robot),
+        opt(nlopt_create(algorithm, static_cast<unsigned>(robot.dof()))),
         x(robot.dof()),
         lower(robot.dof()),
         upper(robot.dof()),
@@ -80,14 +52,12 @@ class NloptWorkspace final : public BackendWorkspace {
     nlopt_set_vector_storage(opt, kVectorStorage);
   }
   ~NloptWorkspace() override { nlopt_destroy(opt); }
-  NloptWorkspace(const NloptWorkspace&) = delete;
-  NloptWorkspace& operator=(const NloptWorkspace&) = delete;
 
   nlopt_opt opt;
-  Workspace kinematics;
   Eigen::VectorXd x, lower, upper;
 
-  // The solve in progress, read by the objective callback.
+  // The run in progress, read by the objective callback. objective and monitor are set only for
+  // the duration of run() (RunBinding).
   const Objective* objective = nullptr;
   SolveMonitor* monitor = nullptr;
   double scale = 1.0;  // the factor on f
@@ -96,6 +66,27 @@ class NloptWorkspace final : public BackendWorkspace {
   double best_f = 0.0;
   Eigen::VectorXd best_q;  // the converged point, or the evaluated point with the lowest f
   StopReason reason = StopReason::kNone;
+  std::string message;  // the last run's RunEnd::message, when it needs NLopt's text
+};
+
+// Binds the run's objective and monitor into the workspace for the duration of one run, and
+// unbinds them on every exit path, so that the workspace never keeps a pointer to a finished
+// run's objects.
+class RunBinding {
+ public:
+  RunBinding(NloptWorkspace& ws, const Objective& objective, SolveMonitor& monitor) : ws_(ws) {
+    ws_.objective = &objective;
+    ws_.monitor = &monitor;
+  }
+  ~RunBinding() {
+    ws_.objective = nullptr;
+    ws_.monitor = nullptr;
+  }
+  RunBinding(const RunBinding&) = delete;
+  RunBinding& operator=(const RunBinding&) = delete;
+
+ private:
+  NloptWorkspace& ws_;
 };
 
 // NLopt's objective: f and ∇f at x (both scaled), plus the stopping rules of the header.
@@ -115,7 +106,7 @@ double evaluate(unsigned n, const double* x, double* gradient, void* data) {
 
   const int iteration = ws.evaluations++;
   const PoseError error = ws.objective->pose_error(ws.kinematics);
-  ws.monitor->record(iteration, f, error, iteration == 0 ? StepKind::kNone : StepKind::kOther);
+  ws.monitor->record(iteration, f, error, iteration == 0 ? steps::kNone : steps::kOther);
   if (iteration == 0 || f < ws.best_f) {
     ws.best_f = f;
     ws.best_q = q;
@@ -132,109 +123,106 @@ double evaluate(unsigned n, const double* x, double* gradient, void* data) {
   return f * ws.scale;
 }
 
+NloptOptions read_options(const BackendInfo& info, const BackendOptions& options) {
+  return resolve_options<NloptOptions>(info, options, "NloptOptions",
+                                       [](SettingsReader& s, NloptOptions& o) {
+                                         s.number("ftol_rel", o.ftol_rel);
+                                         s.number("xtol_rel", o.xtol_rel);
+                                         // number() stores only finite values: NaN left in place
+                                         // means the key was absent.
+                                         double scale = std::numeric_limits<double>::quiet_NaN();
+                                         s.number("objective_scale", scale);
+                                         if (!std::isnan(scale)) o.objective_scale = scale;
+                                       });
+}
+
 class NloptBackend final : public Backend {
  public:
-  NloptBackend(std::string name, std::string description, Algorithm algorithm)
-      : name_(std::move(name)), description_(std::move(description)), algorithm_(algorithm) {}
-
-  std::string name() const override { return name_; }
-  std::string description() const override { return description_; }
-
-  void check_settings(const std::map<std::string, std::string>& settings) const override {
-    read_settings(name_, algorithm_, settings);
+  NloptBackend(const BackendInfo& info, const BackendOptions& options, Algorithm algorithm)
+      : Backend(info), parameters_(read_options(info, options)), algorithm_(algorithm) {
+    const NloptOptions& p = parameters_;
+    require_option(name(), p.ftol_rel >= 0, "ftol_rel", ">= 0", p.ftol_rel);
+    require_option(name(), p.xtol_rel >= 0, "xtol_rel", ">= 0", p.xtol_rel);
+    require_option(name(), objective_scale() > 0, "objective_scale", "> 0", objective_scale());
   }
 
-  std::unique_ptr<BackendWorkspace> make_workspace(const Robot& robot) const override {
+ protected:
+  std::unique_ptr<BackendWorkspace> create_workspace(const Robot& robot) const override {
     return std::make_unique<NloptWorkspace>(robot, algorithm_.id);
   }
 
-  void solve(const Objective& given, const Eigen::VectorXd& seed, const SolveOptions& options,
-             BackendWorkspace& workspace, SolveResult& result) const override;
+  RunEnd run(const Objective& objective, const Eigen::VectorXd& seed, const RunOptions& options,
+             BackendWorkspace& workspace, SolveMonitor& monitor, Eigen::VectorXd& q) const override;
 
  private:
-  std::string name_, description_;
+  double objective_scale() const {
+    return parameters_.objective_scale.value_or(algorithm_.objective_scale);
+  }
+
+  NloptOptions parameters_;
   Algorithm algorithm_;
 };
 
-void NloptBackend::solve(const Objective& given, const Eigen::VectorXd& seed,
-                         const SolveOptions& options, BackendWorkspace& workspace,
-                         SolveResult& result) const {
-  result.backend = name_;
-  const Objective objective = objective_with_options(given, options);
-  SolveMonitor monitor(objective, options, result);
-  if (!monitor.accept_seed_and_lambda(seed)) return;
-  auto* ws =
-      monitor.accept_workspace<NloptWorkspace>(workspace, name_, [&](const NloptWorkspace& own) {
-        return own.x.size() == seed.size() && nlopt_get_algorithm(own.opt) == algorithm_.id;
-      });
-  if (ws == nullptr) return;
-  NloptSettings settings;
-  if (!monitor.accept_settings(
-          [&] { settings = read_settings(name_, algorithm_, options.settings); }))
-    return;
-
+RunEnd NloptBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
+                         const RunOptions& options, BackendWorkspace& workspace,
+                         SolveMonitor& monitor, Eigen::VectorXd& q) const {
+  auto& ws = static_cast<NloptWorkspace&>(workspace);
   const Robot& robot = objective.robot();
   for (int i = 0; i < robot.dof(); ++i) {
     const Joint& joint = robot.joint(i);
     const double wide = joint.is_continuous() ? algorithm_.continuous_bound : HUGE_VAL;
-    ws->lower[i] = joint.has_limits ? joint.lower : -wide;
-    ws->upper[i] = joint.has_limits ? joint.upper : wide;
+    ws.lower[i] = joint.has_limits ? joint.lower : -wide;
+    ws.upper[i] = joint.has_limits ? joint.upper : wide;
   }
-  ws->x = seed;
-  robot.normalize(ws->x);
-  ws->objective = &objective;
-  ws->monitor = &monitor;
-  ws->scale = settings.objective_scale;
-  ws->max_iterations = options.max_iterations;
-  ws->evaluations = 0;
-  ws->reason = StopReason::kNone;
+  ws.x = seed;
+  normalize(robot, ws.x);
+  ws.scale = objective_scale();
+  ws.max_iterations = options.max_iterations;
+  ws.evaluations = 0;
+  ws.reason = StopReason::kNone;
 
-  nlopt_opt opt = ws->opt;
-  nlopt_set_lower_bounds(opt, ws->lower.data());
-  nlopt_set_upper_bounds(opt, ws->upper.data());
-  nlopt_set_ftol_rel(opt, settings.ftol_rel);
-  nlopt_set_xtol_rel(opt, settings.xtol_rel);
+  nlopt_opt opt = ws.opt;
+  nlopt_set_lower_bounds(opt, ws.lower.data());
+  nlopt_set_upper_bounds(opt, ws.upper.data());
+  nlopt_set_ftol_rel(opt, parameters_.ftol_rel);
+  nlopt_set_xtol_rel(opt, parameters_.xtol_rel);
   nlopt_set_maxeval(opt, options.max_iterations < INT_MAX ? options.max_iterations + 1 : INT_MAX);
   // maxtime 0 would mean "no limit": a spent budget is caught by the callback instead.
-  nlopt_set_maxtime(opt, options.time_budget_ms ? std::max(1e-9, *options.time_budget_ms * 1e-3 -
-                                                                     monitor.elapsed_us() * 1e-6)
-                                                : 0.0);
+  const std::optional<double> remaining = monitor.remaining_seconds();
+  nlopt_set_maxtime(opt, remaining ? std::max(1e-9, *remaining) : 0.0);
   nlopt_set_force_stop(opt, 0);
   double f_min = 0.0;
-  const nlopt_result code = nlopt_optimize(opt, ws->x.data(), &f_min);
+  nlopt_result code;
+  {
+    const RunBinding binding(ws, objective, monitor);
+    code = nlopt_optimize(opt, ws.x.data(), &f_min);
+  }
 
-  SolveStatus status = SolveStatus::kLocalMinimum;
-  std::string message;
-  switch (ws->reason) {
+  const int iterations = std::max(0, ws.evaluations - 1);
+  // The bounds kept every evaluated point within the limits; Backend::solve wraps the continuous
+  // joints.
+  q = ws.best_q;
+  switch (ws.reason) {
     case StopReason::kConverged:
-      status = SolveStatus::kConverged;
-      break;
+      return {SolveStatus::kConverged, iterations, {}};
     case StopReason::kTimeLimit:
-      status = SolveStatus::kTimeLimit;
-      break;
+      return {SolveStatus::kTimeLimit, iterations, {}};
     case StopReason::kIterationLimit:
-      status = SolveStatus::kIterationLimit;
-      break;
+      return {SolveStatus::kIterationLimit, iterations, {}};
     case StopReason::kNone:
-      if (code == NLOPT_MAXEVAL_REACHED) {
-        status = SolveStatus::kIterationLimit;
-      } else if (code == NLOPT_MAXTIME_REACHED) {
-        status = SolveStatus::kTimeLimit;
-      } else if (code == NLOPT_INVALID_ARGS || ws->evaluations == 0) {
-        monitor.fail(SolveStatus::kInvalidInput,
-                     std::string("NLopt rejected the problem: ") + nlopt_result_to_string(code) +
-                         (nlopt_get_errmsg(opt) ? std::string(" (") + nlopt_get_errmsg(opt) + ")"
-                                                : std::string()));
-        return;
-      } else {
-        message = std::string("NLopt stopped (") + nlopt_result_to_string(code) +
-                  ") before the tolerances were met";
-      }
       break;
   }
-  robot.normalize(ws->best_q);  // wraps continuous joints; the bounds kept the others in range
-  monitor.finish(ws->best_q, std::max(0, ws->evaluations - 1), status, ws->kinematics,
-                 message.c_str());
+  if (code == NLOPT_MAXEVAL_REACHED) return {SolveStatus::kIterationLimit, iterations, {}};
+  if (code == NLOPT_MAXTIME_REACHED) return {SolveStatus::kTimeLimit, iterations, {}};
+  if (code == NLOPT_INVALID_ARGS || ws.evaluations == 0) {
+    const char* detail = nlopt_get_errmsg(opt);
+    ws.message = std::string("NLopt rejected the problem: ") + nlopt_result_to_string(code) +
+                 (detail ? std::string(" (") + detail + ")" : std::string());
+    return {SolveStatus::kInvalidInput, 0, ws.message};
+  }
+  ws.message = std::string("NLopt stopped (") + nlopt_result_to_string(code) +
+               ") before the tolerances were met";
+  return {SolveStatus::kLocalMinimum, iterations, ws.message};
 }
 
 }  // namespace
@@ -249,13 +237,13 @@ void register_nlopt_backends(BackendRegistry& registry) {
   // first quasi-Newton steps fly to 1e6 rad, where an angle has only 1e-10 rad of resolution; ±4π
   // still reaches every angle from a seed wrapped to (−π, π].
   constexpr double kUnbounded = HUGE_VAL;
-  registry.add_named<nlopt_backend::NloptBackend>(
+  registry.add<nlopt_backend::NloptBackend>(
       "nlopt-lbfgs", "NLopt L-BFGS (LD_LBFGS, \"NLopt BFGS\") on f with the analytic gradient",
       nlopt_backend::Algorithm{NLOPT_LD_LBFGS, kUnbounded, 100.0});
-  registry.add_named<nlopt_backend::NloptBackend>(
+  registry.add<nlopt_backend::NloptBackend>(
       "nlopt-slsqp", "NLopt SLSQP (LD_SLSQP) on f with the analytic gradient",
       nlopt_backend::Algorithm{NLOPT_LD_SLSQP, 4.0 * std::numbers::pi, 1.0});
-  registry.add_named<nlopt_backend::NloptBackend>(
+  registry.add<nlopt_backend::NloptBackend>(
       "nlopt-tnewton",
       "NLopt truncated Newton with restarts (LD_TNEWTON_RESTART) on f with the "
       "analytic gradient",

@@ -1,8 +1,7 @@
 // The IK objective of paper eq. 22,
 //     f(Θ) = RErr + λ·PErr = ‖R(Θ) − R_e‖_F² + λ‖P(Θ) − P_e‖²,
 // with its analytic gradient and Hessian, the residual vector r = (vec(R − R_e), √λ(P − P_e))
-// (f = ‖r‖²) and its Jacobian for least-squares backends, and the per-joint decomposition of
-// paper eqs. 28–37 on which the coordinate-descent updates stand.
+// (f = ‖r‖²) and its Jacobian for least-squares backends.
 //
 // An Objective is a robot plus a target pose plus λ: cheap to build, immutable, shareable. Every
 // evaluation writes only into the caller's Workspace and allocates nothing.
@@ -19,19 +18,6 @@ namespace screwik {
 using Vector12d = Eigen::Matrix<double, 12, 1>;
 using ResidualJacobian = Eigen::Matrix<double, 12, Eigen::Dynamic>;
 
-// A joint's view of the rest of the chain (paper eqs. 29–32): with every other joint fixed,
-//     f(θ_i) = ‖R_i(θ_i) R_a − R_t‖² + λ‖R_i(θ_i) P_a + P_i(θ_i) − P_t‖²   (eq. 28).
-struct JointFrame {
-  Eigen::Matrix3d R_a, R_t;
-  Eigen::Vector3d P_a, P_t;
-};
-
-// ∂f/∂θ_i = r1 cos θ_i − r2 sin θ_i + r3 θ_i + r4 (eq. 33), with r1…r4 of eqs. 34–37.
-// Revolute joints have r3 = r4 = 0; prismatic joints r1 = r2 = 0, r3 = 2λ (ERRATA.md, 1).
-struct JointCoefficients {
-  double r1 = 0.0, r2 = 0.0, r3 = 0.0, r4 = 0.0;
-};
-
 class Objective {
  public:
   // Throws InputError when the target is not finite or its rotation is not in SO(3)
@@ -39,6 +25,9 @@ class Objective {
   Objective(const Robot& robot, const Eigen::Matrix4d& target, double lambda);
   // λ = robot.default_lambda() (eq. 75).
   Objective(const Robot& robot, const Eigen::Matrix4d& target);
+  // An Objective refers to its robot: it cannot be built from a temporary one.
+  Objective(const Robot&& robot, const Eigen::Matrix4d& target, double lambda) = delete;
+  Objective(const Robot&& robot, const Eigen::Matrix4d& target) = delete;
 
   const Robot& robot() const { return *robot_; }
   const Eigen::Matrix4d& target() const { return target_; }
@@ -66,14 +55,6 @@ class Objective {
                                 Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<Eigen::MatrixXd> H) const;
   PoseError pose_error(const Eigen::Ref<const Eigen::VectorXd>& q, Workspace& ws) const;
 
-  // --- The per-joint decomposition (eqs. 28–37). ---
-  // The frame of joint i given prefix = e^{[S_1]θ_1}…e^{[S_i−1]θ_i−1} and
-  // suffix = e^{[S_i+1]θ_i+1}…e^{[S_n]θ_n} M.
-  JointFrame joint_frame(const Eigen::Matrix4d& prefix, const Eigen::Matrix4d& suffix) const;
-  JointCoefficients joint_coefficients(int joint, const JointFrame& frame) const;
-  // f(θ_i) of eq. 28, the other joints fixed by the frame.
-  double joint_value(int joint, const JointFrame& frame, double theta) const;
-
  private:
   Objective(const Robot& robot, const Eigen::Matrix4d& target, double lambda, int /*unchecked*/);
 
@@ -81,6 +62,14 @@ class Objective {
   Eigen::Matrix4d target_;
   double lambda_;
 };
+
+// λ of paper eq. 75, λ = max RErr / max PErr = 8 / max PErr, with max PErr the squared diameter
+// of the robot's reachable tool positions, estimated as the largest squared distance between two
+// of 512 tool positions, by forward_kinematics at configurations drawn deterministically within
+// the limits (ConfigurationSampler: continuous joints in (−π, π], prismatic joints without limits
+// in ±L). Unit-invariant: scaling the lengths by k scales λ by 1/k². A tool that no joint moves
+// gets 8 / L². Robot caches it as Robot::default_lambda().
+double estimate_lambda(const Robot& robot);
 
 // Throws InputError unless the pose is finite, has last row [0 0 0 1] and a rotation within
 // `tolerance` of SO(3) (‖RᵀR − I‖_F) with det R > 0.

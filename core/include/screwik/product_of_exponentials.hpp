@@ -15,11 +15,12 @@ const Eigen::Matrix4d& forward_kinematics(const Robot& robot,
                                           const Eigen::Ref<const Eigen::VectorXd>& q,
                                           Workspace& ws);
 
+// Composes rigid transforms: out = a·b, the rotation and translation blocks only (the last rows
+// are [0 0 0 1]), about half the work of a 4×4 product.
+void compose_rigid(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, Eigen::Matrix4d& out);
+
 // Convenience form that allocates its own workspace and checks q.
 Eigen::Matrix4d forward_kinematics(const Robot& robot, const Eigen::VectorXd& q);
-
-// Fills ws.suffix from ws.joint_transforms (call after forward_kinematics).
-void compute_suffixes(const Robot& robot, Workspace& ws);
 
 // The 6×n space Jacobian J_s(Θ) (columns S'_i, angular part first), after forward_kinematics.
 void space_jacobian(const Workspace& ws, Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);

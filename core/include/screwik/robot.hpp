@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -60,18 +61,17 @@ class Robot {
   // whose every length is zero.
   double length_scale() const { return length_scale_; }
 
-  // λ of paper eq. 75: 8 / max PErr, with max PErr the squared diameter of the set of reachable
-  // tool positions, estimated as the largest distance between two of 512 tool positions at
-  // configurations drawn (deterministically) within the limits (continuous joints: (−π, π];
-  // prismatic joints without limits: ±L). Unit-invariant: scaling lengths by k scales λ by 1/k².
+  // λ of paper eq. 75 for this robot, estimate_lambda(*this) (objective.hpp), computed once.
   double default_lambda() const { return default_lambda_; }
+
+  // A hash of what the robot is — joint types, screws, limits and M, not its name — so that a
+  // workspace can tell the robot it was made for from another with the same joint count.
+  std::uint64_t fingerprint() const { return fingerprint_; }
 
   // The middle of the limits, 0 for a joint without limits: the nominal seed (TRAC-IK's choice).
   Eigen::VectorXd nominal_configuration() const;
   // True when q has dof() finite entries within the limits (to `slack`).
   bool within_limits(const Eigen::VectorXd& q, double slack = 0.0) const;
-  // Wraps continuous joints to (−π, π] and clamps limited joints into their limits.
-  void normalize(Eigen::VectorXd& q) const;
   // Throws InputError unless q has dof() finite values.
   void check_configuration(const Eigen::VectorXd& q, const char* what = "joint vector") const;
 
@@ -85,9 +85,7 @@ class Robot {
   std::string length_unit_;
   double length_scale_ = 1.0;
   double default_lambda_ = 1.0;
+  std::uint64_t fingerprint_ = 0;
 };
-
-// Wraps an angle to (−π, π].
-double wrap_angle(double angle);
 
 }  // namespace screwik

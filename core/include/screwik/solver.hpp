@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,17 +15,37 @@
 
 namespace screwik {
 
+// The options of a whole solve: every backend run of the chain, from the seed and from every
+// restart. (RunOptions, run_options.hpp, are those of one backend run.)
 struct SolverOptions {
-  // Per backend run: tolerances, iteration limit, λ, trace, settings. Its time_budget_ms bounds
-  // the whole solve (chain and restarts together).
-  SolveOptions solve;
-  int max_restarts = 0;
+  // Convergence is Err_R ≤ tol_rot and Err_P ≤ tol_pos (eq. 77, screwik's FK), model units;
+  // unset tol_pos means 1e-9·L. Both 0: every run goes to its iteration limit.
+  double tol_rot = 1e-9;
+  std::optional<double> tol_pos;
+  // The iteration limit of each backend run.
+  int max_iterations = 100;
+  // Wall-clock budget of the whole solve (chain and restarts together) in ms; unset: none.
+  std::optional<double> time_budget_ms;
+  // Random restarts after the chain fails from the seed. One lm run from the nominal seed
+  // misses about 11 % of reachable UR5 targets; 100 restarts reach them all (README).
+  int max_restarts = 100;
+  // Seeds the restarts' generator.
   std::uint64_t random_seed = 1;
+  // Replaces the objective's λ (eq. 22); unset keeps it.
+  std::optional<double> lambda;
+  // Record each run's trace (the result keeps that of the run that produced it).
+  bool record_trace = false;
+
+  // The options of each backend run, without a time budget (the Solver gives each run what is
+  // left of time_budget_ms).
+  RunOptions run_options() const {
+    return {tol_rot, tol_pos, max_iterations, std::nullopt, lambda, record_trace};
+  }
 };
 
 class Solver {
  public:
-  // Throws InputError for an empty chain.
+  // Throws InputError for an empty chain or a null backend.
   explicit Solver(std::vector<std::shared_ptr<const Backend>> chain);
 
   // "a+b+c", the names of the chain.
@@ -36,7 +57,7 @@ class Solver {
    public:
     std::vector<std::unique_ptr<BackendWorkspace>> backends;
     Eigen::VectorXd seed;
-    SolveOptions options;  // the per-attempt options (what is left of the time budget)
+    RunOptions run;  // the options of the run in progress (what is left of the time budget)
     SolveResult attempt;
   };
   std::unique_ptr<Workspace> make_workspace(const Robot& robot) const;
@@ -44,7 +65,8 @@ class Solver {
   // The best result found: the first converged one, else the one with the lowest f. Its
   // `backend` and `restart` say which backend and which restart produced it; `iterations` and
   // `elapsed_us` add up every attempt, `restarts` counts the restarts made; status time_limit when
-  // the budget ran out first.
+  // the budget ran out first. Bad input (a seed, an option, a workspace for another robot) is
+  // kInvalidInput with a message, never an exception.
   void solve(const Objective& objective, const Eigen::VectorXd& seed, const SolverOptions& options,
              Workspace& workspace, SolveResult& result) const;
   SolveResult solve(const Objective& objective, const Eigen::VectorXd& seed,

@@ -21,10 +21,6 @@ class Workspace {
   std::vector<Eigen::Matrix4d> prefix;  // prefix[i] = e^{[S_1]θ_1}…e^{[S_i−1]θ_i−1}, n+1
   std::vector<Vector6d> space_screws;   // S'_i = Ad(prefix[i]) S_i: the space Jacobian
   Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();  // T(Θ) = prefix[n] M
-
-  // Filled by compute_suffixes: suffix[i] = e^{[S_i+1]θ_i+1}…e^{[S_n]θ_n} M, the transform whose
-  // rotation and position are R_ai and P_ai of paper eqs. 29–30.
-  std::vector<Eigen::Matrix4d> suffix;
 };
 
 }  // namespace screwik

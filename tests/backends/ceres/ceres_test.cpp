@@ -1,6 +1,6 @@
 // What is particular to the Ceres backends ("ceres-lm", "ceres-dogleg"), judged by screwik's own
-// forward kinematics of the returned Θ: the paper's goals (Tables 3–4), Ceres' settings and the
-// iteration limit. The checks every peer backend passes are in ../backend_conformance_test.cpp.
+// forward kinematics of the returned Θ: Ceres' options and the iteration limit. The checks every
+// backend passes are in the conformance suite (support/backend_conformance.hpp).
 #include "screwik/backends/ceres.hpp"
 
 #include <gtest/gtest.h>
@@ -28,15 +28,29 @@ const BackendRegistry& ceres_registry() {
 
 class CeresBackendTest : public ::testing::TestWithParam<const char*> {
  protected:
-  std::unique_ptr<Backend> backend() const { return ceres_registry().make(GetParam()); }
+  std::unique_ptr<Backend> backend(const BackendOptions& options = {}) const {
+    return ceres_registry().make(GetParam(), options);
+  }
 };
 
-// The unknown key is checked for every peer backend in backend_conformance_test.cpp.
+// The unknown key is checked for every backend in the conformance suite.
 TEST_P(CeresBackendTest, RejectsMalformedSettingValues) {
-  const auto solver = backend();
-  EXPECT_THROW(solver->check_settings({{"function_tolerance", "abc"}}), InputError);
-  EXPECT_THROW(solver->check_settings({{"initial_trust_region_radius", "0"}}), InputError);
-  EXPECT_NO_THROW(solver->check_settings({{"function_tolerance", "1e-10"}}));
+  EXPECT_THROW(backend(BackendSettings{{"function_tolerance", "abc"}}), InputError);
+  EXPECT_THROW(backend(BackendSettings{{"initial_trust_region_radius", "0"}}), InputError);
+  EXPECT_NO_THROW(backend(BackendSettings{{"function_tolerance", "1e-10"}}));
+}
+
+TEST_P(CeresBackendTest, TakesCeresOptionsCheckedByField) {
+  EXPECT_NO_THROW(backend(CeresOptions{.function_tolerance = 1e-10}));
+  try {
+    backend(CeresOptions{.gradient_tolerance = -1.0});
+    FAIL() << "a negative gradient_tolerance was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("gradient_tolerance"), std::string::npos)
+        << error.what();
+  }
+  struct OtherOptions {};
+  EXPECT_THROW(backend(OtherOptions{}), InputError);
 }
 
 TEST_P(CeresBackendTest, StopsAtTheIterationLimit) {

@@ -1,8 +1,8 @@
 // What is particular to the KDL backends ("kdl-nr-jl", "kdl-lma"), judged by screwik's own
 // forward kinematics of the returned Θ: the PoE → KDL::Chain conversion against screwik's FK,
 // the paper's goals (Tables 3–4), KDL's eps, LMA's solutions outside the joint limits (failures),
-// slicing, settings, the iteration limit and the trace per slice. The checks every peer backend
-// passes are in ../backend_conformance_test.cpp.
+// slicing, options, the iteration limit and the trace per slice. The checks every backend passes
+// are in the conformance suite (support/backend_conformance.hpp).
 #include "screwik/backends/kdl.hpp"
 
 #include <gtest/gtest.h>
@@ -24,7 +24,6 @@ namespace screwik {
 namespace {
 
 using test::reaches;
-using test::reaches_pose;
 using test::standard_options;
 
 const BackendRegistry& kdl_registry() {
@@ -42,13 +41,14 @@ Robot limited_ur5(double limit) {
   return Robot("ur5-limited", joints, ur5.home(), ur5.length_unit());
 }
 
-TEST(KdlChain, MetresPerUnitFollowsTheModelUnit) {
+TEST(KdlChain, MetresPerModelUnitFollowsTheModelUnit) {
   const Robot ur5 = builtin_robot("ur5");
-  EXPECT_EQ(kdl_backend::metres_per_unit(ur5), 1e-3);
-  EXPECT_EQ(kdl_backend::metres_per_unit(ur5.scaled(1e-3, "m")), 1.0);
-  EXPECT_EQ(kdl_backend::metres_per_unit(ur5.scaled(0.1, "cm")), 1e-2);
+  EXPECT_EQ(kdl_backend::metres_per_model_unit(ur5), 1e-3);
+  EXPECT_EQ(kdl_backend::metres_per_model_unit(ur5.scaled(1e-3, "m")), 1.0);
+  EXPECT_EQ(kdl_backend::metres_per_model_unit(ur5.scaled(0.1, "cm")), 1e-2);
+  EXPECT_EQ(kdl_backend::metres_per_model_unit(ur5.scaled(1e-3 / 0.3048, "ft")), 0.3048);
   const Robot unitless = ur5.scaled(1.0, "");
-  EXPECT_DOUBLE_EQ(kdl_backend::metres_per_unit(unitless), 1.0 / unitless.length_scale());
+  EXPECT_DOUBLE_EQ(kdl_backend::metres_per_model_unit(unitless), 1.0 / unitless.length_scale());
 }
 
 // FK of the converted chain, brought back to model units, equals screwik's FK (eq. 1) for the
@@ -60,7 +60,7 @@ TEST(KdlChain, ForwardKinematicsEqualsScrewiks) {
   for (int k = 0; k < 10; ++k) robots.push_back(test::random_chain(rng));
   for (const Robot& robot : robots) {
     SCOPED_TRACE(robot.name());
-    for (const double scale : {1.0, kdl_backend::metres_per_unit(robot)}) {
+    for (const double scale : {1.0, kdl_backend::metres_per_model_unit(robot)}) {
       const KDL::Chain chain = kdl_backend::to_kdl_chain(robot, scale);
       ASSERT_EQ(static_cast<int>(chain.getNrOfJoints()), robot.dof());
       KDL::ChainFkSolverPos_recursive fk(chain);
@@ -82,7 +82,9 @@ TEST(KdlChain, ForwardKinematicsEqualsScrewiks) {
 
 class KdlBackendTest : public ::testing::TestWithParam<const char*> {
  protected:
-  std::unique_ptr<Backend> backend() const { return kdl_registry().make(GetParam()); }
+  std::unique_ptr<Backend> backend(const BackendOptions& options = {}) const {
+    return kdl_registry().make(GetParam(), options);
+  }
   bool is_lma() const { return std::string(GetParam()) == "kdl-lma"; }
 };
 
@@ -97,7 +99,7 @@ TEST_P(KdlBackendTest, ReachesPaperGoalsExceptNrJlFromUr5In2) {
     const Objective objective(robot, paper.T_goal_computed);
     for (const auto& [seed_name, seed] : paper.theta_in) {
       SCOPED_TRACE(paper.paper_name + " from " + seed_name);
-      const SolveOptions options = standard_options(500);
+      const RunOptions options = standard_options(500);
       const SolveResult result = solver->solve(objective, seed, options);
       const bool expected = is_lma() || !(paper.builtin_name == "ur5" && seed_name == "in2");
       EXPECT_EQ(reaches(objective, result, options), expected) << result.brief_report();
@@ -116,7 +118,7 @@ TEST_P(KdlBackendTest, CannotResolveTheStrictToleranceAndSaysSo) {
   const Robot robot = builtin_robot("wam7r");
   const auto& paper = test::paper_robot("wam7r");
   const Objective objective(robot, paper.T_goal_computed);
-  SolveOptions options;
+  RunOptions options;
   options.max_iterations = 500;
   const SolveResult result = backend()->solve(objective, paper.theta_in.at("in"), options);
   EXPECT_FALSE(reaches(objective, result, options));
@@ -127,12 +129,13 @@ TEST_P(KdlBackendTest, CannotResolveTheStrictToleranceAndSaysSo) {
 }
 
 // LMA ignores the limits. Whenever it reaches the pose outside them (and no whole turn brings
-// the joints back in), the result is a failure that says so.
+// the joints back in), the result is a failure that says so, and its Θ is clamped into the limits
+// like every backend's.
 TEST(KdlLma, ReportsSolutionsOutsideTheJointLimitsAsFailures) {
   const Robot robot = limited_ur5(1.5);
   const auto solver = kdl_registry().make("kdl-lma");
   auto workspace = solver->make_workspace(robot);
-  const SolveOptions options = standard_options(300);
+  const RunOptions options = standard_options(300);
   std::mt19937_64 rng(11);
   int outside = 0;
   for (int k = 0; k < 40; ++k) {
@@ -141,11 +144,10 @@ TEST(KdlLma, ReportsSolutionsOutsideTheJointLimitsAsFailures) {
     const Eigen::VectorXd seed = test::random_configuration(robot, rng);
     SolveResult result;
     solver->solve(objective, seed, options, *workspace, result);
-    if (reaches_pose(objective, result, options) && !robot.within_limits(result.q)) {
+    EXPECT_TRUE(robot.within_limits(result.q)) << result.brief_report();
+    if (result.message.find("outside the joint limits") != std::string::npos) {
       ++outside;
       EXPECT_EQ(result.status, SolveStatus::kLocalMinimum) << result.brief_report();
-      EXPECT_NE(result.message.find("outside the joint limits"), std::string::npos)
-          << result.message;
     }
     EXPECT_EQ(result.converged(), reaches(objective, result, options)) << result.brief_report();
   }
@@ -156,30 +158,40 @@ TEST(KdlLma, ReportsSolutionsOutsideTheJointLimitsAsFailures) {
 // gives the same iterates.
 TEST(KdlNrJl, SlicingDoesNotChangeTheResult) {
   const Robot robot = builtin_robot("ur5");
-  const auto solver = kdl_registry().make("kdl-nr-jl");
+  const auto one = kdl_registry().make("kdl-nr-jl", KdlOptions{.slice_iterations = 1});
+  const auto fifty = kdl_registry().make("kdl-nr-jl", BackendSettings{{"slice_iterations", "50"}});
   std::mt19937_64 rng(5);
   for (int k = 0; k < 5; ++k) {
     const Objective objective(robot,
                               forward_kinematics(robot, test::random_configuration(robot, rng)));
     const Eigen::VectorXd seed = test::random_configuration(robot, rng);
-    SolveOptions one = standard_options(300);
-    one.settings = {{"slice_iterations", "1"}};
-    SolveOptions fifty = standard_options(300);
-    fifty.settings = {{"slice_iterations", "50"}};
-    const SolveResult a = solver->solve(objective, seed, one);
-    const SolveResult b = solver->solve(objective, seed, fifty);
+    const RunOptions options = standard_options(300);
+    const SolveResult a = one->solve(objective, seed, options);
+    const SolveResult b = fifty->solve(objective, seed, options);
     EXPECT_EQ(a.status, b.status);
     EXPECT_EQ(a.iterations, b.iterations);
     EXPECT_EQ(a.q, b.q);
   }
 }
 
-// The unknown key is checked for every peer backend in backend_conformance_test.cpp.
+// The unknown key is checked for every backend in the conformance suite.
 TEST_P(KdlBackendTest, RejectsMalformedSettingValues) {
-  const auto solver = backend();
-  EXPECT_THROW(solver->check_settings({{"slice_iterations", "abc"}}), InputError);
-  EXPECT_THROW(solver->check_settings({{"slice_iterations", "0"}}), InputError);
-  EXPECT_NO_THROW(solver->check_settings({{"slice_iterations", "20"}}));
+  EXPECT_THROW(backend(BackendSettings{{"slice_iterations", "abc"}}), InputError);
+  EXPECT_THROW(backend(BackendSettings{{"slice_iterations", "0"}}), InputError);
+  EXPECT_NO_THROW(backend(BackendSettings{{"slice_iterations", "20"}}));
+}
+
+TEST_P(KdlBackendTest, TakesKdlOptionsCheckedByField) {
+  EXPECT_NO_THROW(backend(KdlOptions{.slice_iterations = 20}));
+  try {
+    backend(KdlOptions{.slice_iterations = 0});
+    FAIL() << "slice_iterations 0 was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("slice_iterations"), std::string::npos)
+        << error.what();
+  }
+  struct OtherOptions {};
+  EXPECT_THROW(backend(OtherOptions{}), InputError);
 }
 
 // Slices of 5 under a limit of 7: one full slice and one of 2.
@@ -187,9 +199,9 @@ TEST_P(KdlBackendTest, StopsExactlyAtTheIterationLimit) {
   const Robot robot = builtin_robot("ur5");
   const auto& paper = test::paper_robot("ur5");
   const Objective objective(robot, paper.T_goal_computed);
-  SolveOptions options = standard_options(7);
-  options.settings = {{"slice_iterations", "5"}};
-  const SolveResult result = backend()->solve(objective, paper.theta_in.at("in2"), options);
+  const RunOptions options = standard_options(7);
+  const SolveResult result = backend(KdlOptions{.slice_iterations = 5})
+                                 ->solve(objective, paper.theta_in.at("in2"), options);
   EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.brief_report();
   EXPECT_EQ(result.iterations, 7);
   EXPECT_FALSE(reaches(objective, result, options));
@@ -202,10 +214,10 @@ TEST_P(KdlBackendTest, RecordsATraceEntryPerSlice) {
   const auto& paper = test::paper_robot("wam7r");
   const Objective objective(robot, paper.T_goal_computed);
   const int slice = is_lma() ? 20 : 2;
-  SolveOptions options = standard_options(500);
+  RunOptions options = standard_options(500);
   options.record_trace = true;
-  options.settings = {{"slice_iterations", std::to_string(slice)}};
-  const SolveResult result = backend()->solve(objective, paper.theta_in.at("in"), options);
+  const SolveResult result = backend(BackendSettings{{"slice_iterations", std::to_string(slice)}})
+                                 ->solve(objective, paper.theta_in.at("in"), options);
   ASSERT_TRUE(result.converged()) << result.brief_report();
   ASSERT_GE(result.trace.size(), 2u);
   EXPECT_EQ(result.trace.front().iteration, 0);

@@ -1,7 +1,7 @@
 // What is particular to the NLopt backends ("nlopt-lbfgs", "nlopt-slsqp", "nlopt-tnewton"),
-// judged by screwik's own forward kinematics of the returned Θ: the paper's goals (Tables 3–4),
-// NLopt's settings and the evaluation limit. The checks every peer backend passes are in
-// ../backend_conformance_test.cpp.
+// judged by screwik's own forward kinematics of the returned Θ: NLopt's options and the evaluation
+// limit. The checks every backend passes are in the conformance suite
+// (support/backend_conformance.hpp).
 #include "screwik/backends/nlopt.hpp"
 
 #include <gtest/gtest.h>
@@ -29,16 +29,53 @@ const BackendRegistry& nlopt_registry() {
 
 class NloptBackendTest : public ::testing::TestWithParam<const char*> {
  protected:
-  std::unique_ptr<Backend> backend() const { return nlopt_registry().make(GetParam()); }
+  std::unique_ptr<Backend> backend(const BackendOptions& options = {}) const {
+    return nlopt_registry().make(GetParam(), options);
+  }
+  // The factor on f that the algorithm gets when NloptOptions::objective_scale is unset.
+  double own_objective_scale() const {
+    return std::string(GetParam()) == "nlopt-slsqp" ? 1.0 : 100.0;
+  }
 };
 
-// The unknown key is checked for every peer backend in backend_conformance_test.cpp.
+// The unknown key is checked for every backend in the conformance suite.
 TEST_P(NloptBackendTest, RejectsMalformedSettingValues) {
-  const auto solver = backend();
-  EXPECT_THROW(solver->check_settings({{"ftol_rel", "abc"}}), InputError);
-  EXPECT_THROW(solver->check_settings({{"xtol_rel", "-1"}}), InputError);
-  EXPECT_THROW(solver->check_settings({{"objective_scale", "0"}}), InputError);
-  EXPECT_NO_THROW(solver->check_settings({{"ftol_rel", "1e-10"}, {"objective_scale", "10"}}));
+  EXPECT_THROW(backend(BackendSettings{{"ftol_rel", "abc"}}), InputError);
+  EXPECT_THROW(backend(BackendSettings{{"xtol_rel", "-1"}}), InputError);
+  EXPECT_THROW(backend(BackendSettings{{"objective_scale", "0"}}), InputError);
+  EXPECT_NO_THROW(backend(BackendSettings{{"ftol_rel", "1e-10"}, {"objective_scale", "10"}}));
+}
+
+TEST_P(NloptBackendTest, TakesNloptOptionsCheckedByField) {
+  EXPECT_NO_THROW(backend(NloptOptions{.ftol_rel = 1e-10, .objective_scale = 10.0}));
+  try {
+    backend(NloptOptions{.objective_scale = 0.0});
+    FAIL() << "objective_scale 0 was accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("objective_scale"), std::string::npos) << error.what();
+  }
+  struct OtherOptions {};
+  EXPECT_THROW(backend(OtherOptions{}), InputError);
+}
+
+// An unset objective_scale is the algorithm's own factor, whether the options come as a struct or
+// as settings.
+TEST_P(NloptBackendTest, UnsetObjectiveScaleIsTheAlgorithmsOwn) {
+  const Robot robot = builtin_robot("ur5");
+  const auto& paper = test::paper_robot("ur5");
+  const Objective objective(robot, paper.T_goal_computed);
+  const Eigen::VectorXd& seed = paper.theta_in.at("in1");
+  const RunOptions options = standard_options(200);
+  const SolveResult unset = backend()->solve(objective, seed, options);
+  const SolveResult own = backend(NloptOptions{.objective_scale = own_objective_scale()})
+                              ->solve(objective, seed, options);
+  const SolveResult set =
+      backend(BackendSettings{{"objective_scale", std::to_string(own_objective_scale())}})
+          ->solve(objective, seed, options);
+  EXPECT_EQ(unset.q, own.q);
+  EXPECT_EQ(unset.iterations, own.iterations);
+  EXPECT_EQ(unset.q, set.q);
+  EXPECT_EQ(unset.iterations, set.iterations);
 }
 
 // One iteration is one evaluation of f and ∇f after the seed's: max_iterations = 5 allows six.
@@ -46,7 +83,7 @@ TEST_P(NloptBackendTest, StopsAfterMaxIterationsEvaluationsBeyondTheSeed) {
   const Robot robot = builtin_robot("ur5");
   const auto& paper = test::paper_robot("ur5");
   const Objective objective(robot, paper.T_goal_computed);
-  SolveOptions options = standard_options(5);
+  RunOptions options = standard_options(5);
   options.record_trace = true;
   const SolveResult result = backend()->solve(objective, paper.theta_in.at("in2"), options);
   EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.brief_report();

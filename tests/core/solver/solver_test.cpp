@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
+#include <string>
 #include <thread>
 
 #include "screwik/backends.hpp"
@@ -18,7 +20,7 @@ namespace screwik {
 namespace {
 
 bool reached(const Robot& robot, const Eigen::Matrix4d& target, const SolveResult& result,
-             const SolveOptions& options) {
+             const RunOptions& options) {
   const PoseError error = pose_error(forward_kinematics(robot, result.q), target);
   return error.rotation <= options.tol_rot && error.position <= options.position_tolerance(robot) &&
          robot.within_limits(result.q);
@@ -62,14 +64,14 @@ TEST(Solver, FallsBackToTheNextBackendWhenTheFirstFails) {
   const Robot robot = builtin_robot("ur5");
   const test::PaperRobot& paper = test::paper_robot("ur5");
   SolverOptions options;
-  options.solve.max_iterations = 30;  // CCD cannot reach 1e-9 in 30 sweeps; NICCD can
+  options.max_iterations = 30;  // CCD cannot reach 1e-9 in 30 sweeps; NICCD can
   const SolveResult result =
       make_solver("ccd+niccd")
           .solve(Objective(robot, paper.T_goal_computed), paper.theta_in.at("in2"), options);
   EXPECT_TRUE(result.converged()) << result.brief_report();
   EXPECT_EQ(result.backend, "niccd");
   EXPECT_EQ(result.restart, 0);
-  EXPECT_TRUE(reached(robot, paper.T_goal_computed, result, options.solve));
+  EXPECT_TRUE(reached(robot, paper.T_goal_computed, result, options.run_options()));
   EXPECT_GT(result.iterations, 30);  // CCD's 30 sweeps count too
 }
 
@@ -84,7 +86,7 @@ TEST(Solver, RestartsRescueAFailedSeedReproducibly) {
   ASSERT_TRUE(first.converged()) << first.brief_report();
   EXPECT_GT(first.restart, 0);
   EXPECT_EQ(first.restarts, first.restart);  // it stops at the first restart that converges
-  EXPECT_TRUE(reached(robot, target, first, options.solve));
+  EXPECT_TRUE(reached(robot, target, first, options.run_options()));
   const SolveResult again = solver.solve(Objective(robot, target), seed, options);
   EXPECT_EQ(again.q, first.q);
   EXPECT_EQ(again.restart, first.restart);
@@ -94,18 +96,21 @@ TEST(Solver, RestartsRescueAFailedSeedReproducibly) {
   ConfigurationSampler sampler(options.random_seed);
   Eigen::VectorXd kth;
   for (int k = 1; k <= first.restart; ++k) kth = sampler.sample(robot);
-  SolveResult direct = make_backend("niccd")->solve(Objective(robot, target), kth, options.solve);
+  SolveResult direct =
+      make_backend("niccd")->solve(Objective(robot, target), kth, options.run_options());
   EXPECT_EQ(direct.q, first.q);
 }
 
 TEST(Solver, WithoutRestartsAFailureIsReportedWithTheBestPose) {
   const Robot robot = builtin_robot("ur5");
   const auto [target, seed] = hard_ur5_case();
-  const SolveResult result = make_solver("niccd").solve(Objective(robot, target), seed);
+  SolverOptions options;
+  options.max_restarts = 0;
+  const SolveResult result = make_solver("niccd").solve(Objective(robot, target), seed, options);
   EXPECT_FALSE(result.converged());
   EXPECT_EQ(result.restart, 0);
   EXPECT_TRUE(result.q.allFinite());
-  EXPECT_FALSE(reached(robot, target, result, SolveOptions{}));
+  EXPECT_FALSE(reached(robot, target, result, options.run_options()));
 }
 
 TEST(Solver, AnUnreachableTargetSpendsEveryRestartAndCountsThem) {
@@ -114,7 +119,7 @@ TEST(Solver, AnUnreachableTargetSpendsEveryRestartAndCountsThem) {
   far.topRightCorner<3, 1>() = Eigen::Vector3d(5000, 0, 0);  // beyond UR5's reach
   SolverOptions options;
   options.max_restarts = 4;
-  options.solve.max_iterations = 10;
+  options.max_iterations = 10;
   const SolveResult result =
       make_solver("niccd+nr").solve(Objective(robot, far), robot.nominal_configuration(), options);
   EXPECT_FALSE(result.converged());
@@ -129,7 +134,7 @@ TEST(Solver, SpentTimeBudgetEndsWithTimeLimit) {
   const auto [target, seed] = hard_ur5_case();
   SolverOptions options;
   options.max_restarts = 1000000;
-  options.solve.time_budget_ms = 0.0;
+  options.time_budget_ms = 0.0;
   const SolveResult result = make_solver("niccd").solve(Objective(robot, target), seed, options);
   EXPECT_EQ(result.status, SolveStatus::kTimeLimit);
   EXPECT_TRUE(result.q.allFinite());
@@ -137,13 +142,68 @@ TEST(Solver, SpentTimeBudgetEndsWithTimeLimit) {
 
 TEST(Solver, InvalidInputStopsTheChainAtOnce) {
   const Robot robot = builtin_robot("ur5");
-  SolverOptions options;
-  options.solve.settings = {{"bogus", "1"}};
-  const SolveResult result =
-      make_solver("niccd+nr")
-          .solve(Objective(robot, robot.home()), robot.nominal_configuration(), options);
+  Eigen::VectorXd seed = robot.nominal_configuration();
+  seed[3] = std::numeric_limits<double>::quiet_NaN();
+  const SolveResult result = make_solver("niccd+nr").solve(Objective(robot, robot.home()), seed);
   EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(result.message.find("bogus"), std::string::npos);
+  EXPECT_EQ(result.iterations, 0);
+  EXPECT_EQ(result.restarts, 0);
+  EXPECT_NE(result.message.find("NaN"), std::string::npos) << result.message;
+}
+
+// Settings are parsed once, when the solver is made: an unscoped key goes to every backend of the
+// chain, a scoped one ("niccd.max_inner") to that backend alone, and a scoped key overrides an
+// unscoped one for its backend.
+TEST(Solver, SettingsAreScopedToOneBackendOrGivenToAll) {
+  const auto message_of = [](const std::string& chain, const BackendSettings& settings) {
+    try {
+      make_solver(chain, settings);
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message_of("lm+niccd", {{"niccd.max_inner", "5"}}), "");
+  EXPECT_EQ(message_of("nr+niccd", {{"stall_iterations", "3"}}), "");
+  const std::string unscoped = message_of("lm+niccd", {{"max_inner", "5"}});
+  EXPECT_NE(unscoped.find("'lm'"), std::string::npos) << unscoped;
+  EXPECT_NE(unscoped.find("max_inner"), std::string::npos) << unscoped;
+  const std::string elsewhere = message_of("lm", {{"niccd.max_inner", "5"}});
+  EXPECT_NE(elsewhere.find("niccd.max_inner"), std::string::npos) << elsewhere;
+  EXPECT_NE(elsewhere.find("not in the chain"), std::string::npos) << elsewhere;
+  const std::string overridden =
+      message_of("nr+niccd", {{"epsilon_2", "1e-9"}, {"nr.epsilon_2", "-1"}});
+  EXPECT_NE(overridden.find("'nr'"), std::string::npos) << overridden;
+  EXPECT_NE(overridden.find("epsilon_2"), std::string::npos) << overridden;
+  EXPECT_NE(message_of("niccd+nr", {{"bogus", "1"}}).find("bogus"), std::string::npos);
+}
+
+// A Solver::Workspace made for one robot is refused for another with the same joint count (UR5
+// and the Stanford Arm have 6), with a message; today's main solved with it.
+TEST(Solver, AWorkspaceForAnotherRobotWithTheSameJointCountIsInvalidInput) {
+  const Robot ur5 = builtin_robot("ur5");
+  const Robot stanford = builtin_robot("stanford");
+  ASSERT_EQ(ur5.dof(), stanford.dof());
+  for (const char* chain : {"lm", "niccd", "nr+ccd"}) {
+    const Solver solver = make_solver(chain);
+    auto workspace = solver.make_workspace(stanford);
+    SolveResult result;
+    solver.solve(Objective(ur5, ur5.home()), ur5.nominal_configuration(), {}, *workspace, result);
+    EXPECT_EQ(result.status, SolveStatus::kInvalidInput) << chain;
+    EXPECT_NE(result.message.find("stanford"), std::string::npos) << result.message;
+    EXPECT_NE(result.message.find("ur5"), std::string::npos) << result.message;
+  }
+}
+
+TEST(Solver, DefaultsAreTheDocumentedOnes) {
+  const SolverOptions options;
+  EXPECT_EQ(options.tol_rot, 1e-9);
+  EXPECT_FALSE(options.tol_pos);
+  EXPECT_EQ(options.max_iterations, 100);
+  EXPECT_FALSE(options.time_budget_ms);
+  EXPECT_EQ(options.max_restarts, 100);
+  EXPECT_EQ(options.random_seed, 1u);
+  EXPECT_EQ(default_solver_chain(), "lm");
 }
 
 TEST(Solver, RandomMixedChainsAreSolvedWithRestartsAndAFallback) {
@@ -154,7 +214,7 @@ TEST(Solver, RandomMixedChainsAreSolvedWithRestartsAndAFallback) {
   const Solver solver = make_solver("niccd+nr");
   SolverOptions options;
   options.max_restarts = 50;
-  options.solve.max_iterations = 50;
+  options.max_iterations = 50;
   int solved = 0;
   std::string failures;
   for (int trial = 0; trial < 100; ++trial) {
@@ -163,7 +223,7 @@ TEST(Solver, RandomMixedChainsAreSolvedWithRestartsAndAFallback) {
         forward_kinematics(robot, test::random_configuration(robot, rng));
     const SolveResult result =
         solver.solve(Objective(robot, target), test::random_configuration(robot, rng), options);
-    const bool ok = result.converged() && reached(robot, target, result, options.solve);
+    const bool ok = result.converged() && reached(robot, target, result, options.run_options());
     solved += ok;
     if (!ok) failures += "trial " + std::to_string(trial) + ": " + result.brief_report() + "\n";
   }
@@ -186,7 +246,7 @@ TEST(Solver, LmWithRestartsSolvesRandomMixedChainsWithLimits) {
         forward_kinematics(robot, test::random_configuration(robot, rng));
     const SolveResult result =
         solver.solve(Objective(robot, target), robot.nominal_configuration(), options);
-    const bool ok = result.converged() && reached(robot, target, result, options.solve);
+    const bool ok = result.converged() && reached(robot, target, result, options.run_options());
     solved += ok;
     if (!ok) failures += "trial " + std::to_string(trial) + ": " + result.brief_report() + "\n";
   }

@@ -6,19 +6,19 @@
 //
 // One iteration is one Ceres trust-region iteration: one linear solve for the step and one
 // evaluation at the candidate point, whether the step is accepted or not. max_iterations is
-// Ceres' max_num_iterations; the time budget is max_solver_time_in_seconds and is also checked
-// by screwik's clock after every iteration. The solve stops as soon as the current iterate meets
-// the eq-77 tolerances (an IterationCallback), and Ceres' own stopping rules are set so tight that
-// they only end a solve stuck in a local minimum.
+// Ceres' max_num_iterations; what is left of the time budget is max_solver_time_in_seconds, and
+// the budget is also checked by screwik's clock after every iteration. The run stops as soon as
+// the current iterate meets the eq-77 tolerances (an IterationCallback), and Ceres' own stopping
+// rules are set so tight that they only end a run stuck in a local minimum.
 //
 // Joint limits are parameter bounds; a seed outside them is clamped into them first. Continuous
 // joints are unbounded and returned wrapped to (−π, π].
 //
-// Settings (numbers): function_tolerance (default 1e-12), gradient_tolerance (1e-20),
-// parameter_tolerance (1e-14): Ceres' relative stopping tolerances; initial_trust_region_radius
-// (1e4, Ceres' default).
+// Each takes CeresOptions below, or the same fields as key=value settings:
+//   make_backend("ceres-lm", CeresOptions{.function_tolerance = 1e-10})
+//   make_backend("ceres-lm", BackendSettings{{"function_tolerance", "1e-10"}})
 //
-// Cost: the ceres::Problem is built once per workspace, but every solve pays Ceres' preprocessing
+// Cost: the ceres::Problem is built once per workspace, but every run pays Ceres' preprocessing
 // (a reduced copy of the problem, an evaluator and a dense QR solver), and Ceres allocates.
 #pragma once
 
@@ -26,6 +26,18 @@
 
 namespace screwik {
 
+// Registers ceres-lm and ceres-dogleg.
 void register_ceres_backends(BackendRegistry& registry);
+
+// ceres-lm's and ceres-dogleg's options.
+struct CeresOptions {
+  // Ceres' relative stopping tolerances on the cost, the gradient and the step (≥ 0): so tight
+  // that they end only a run stuck in a local minimum, never one on its way to the tolerances.
+  double function_tolerance = 1e-12;
+  double gradient_tolerance = 1e-20;
+  double parameter_tolerance = 1e-14;
+  // Ceres' initial trust-region radius (> 0; Ceres' own default).
+  double initial_trust_region_radius = 1e4;
+};
 
 }  // namespace screwik

@@ -6,12 +6,12 @@
 //
 // The robot is converted to a KDL::Chain (segment i: joint i's screw axis in the base frame at
 // Θ = 0; every tip frame the identity except the last, which is M; see src/kdl_chain.hpp), in
-// metres: a model in mm, cm or in is rescaled, because LMA's weights and both solvers' eps
-// assume metres (a model without a known unit is scaled by 1/L).
+// metres: a model in any unit screwik knows (length_unit.hpp) is rescaled, because LMA's weights
+// and both solvers' eps assume metres (a model without a known unit is scaled by 1/L).
 //
 // One iteration is one iteration of the KDL solver: for NR_JL one forward kinematics, one
 // pseudoinverse velocity solve and one clamped update; for LMA one damped step, accepted or not.
-// Neither solver has a time budget, so each solve runs them in slices of `slice_iterations`
+// Neither solver has a time budget, so a run drives them in slices of `slice_iterations`
 // iterations, each slice seeded with the last iterate, and checks screwik's clock and the eq-77
 // errors between slices. NR_JL keeps no state between iterations, so slicing does not change its
 // iterates; LMA restarts its damping at every slice, which is why slices are 50 iterations long
@@ -28,11 +28,14 @@
 // Joint limits: NR_JL keeps every iterate within them. LMA ignores them: a revolute joint outside
 // its limits is moved by whole turns into them when that is possible, and a solution that stays
 // outside is reported as a failure (local_minimum, "outside the joint limits"), never as
-// converged. Continuous joints are returned wrapped to (−π, π].
+// converged, and returned clamped into the limits (as every backend's Θ is). Continuous joints
+// are returned wrapped to (−π, π].
 //
-// SolveOptions::lambda only enters the reported f: KDL weighs the pose error its own way.
+// RunOptions::lambda only enters the reported f: KDL weighs the pose error its own way.
 //
-// Settings (integer): slice_iterations (default 50, ≥ 1).
+// Each takes KdlOptions below, or the same field as a key=value setting:
+//   make_backend("kdl-nr-jl", KdlOptions{.slice_iterations = 20})
+//   make_backend("kdl-nr-jl", BackendSettings{{"slice_iterations", "20"}})
 //
 // KDL objects are not thread-safe (KDL::Joint caches its last pose): each workspace has its own
 // chain and solvers, so one workspace per thread is safe.
@@ -42,6 +45,14 @@
 
 namespace screwik {
 
+// Registers kdl-nr-jl and kdl-lma.
 void register_kdl_backends(BackendRegistry& registry);
+
+// kdl-nr-jl's and kdl-lma's options.
+struct KdlOptions {
+  // The iterations of one slice, between two checks of the clock and of the eq-77 errors (≥ 1;
+  // see above for why LMA needs long ones).
+  int slice_iterations = 50;
+};
 
 }  // namespace screwik

@@ -1,0 +1,12 @@
+#include "iccd_pass.hpp"
+#include "native_backends.hpp"
+
+namespace screwik::native {
+
+StepKind IccdBackend::iterate(const Objective& objective, const NiccdOptions& parameters,
+                              NativeWorkspace& ws, IterationState&) const {
+  iccd_pass(objective, parameters, ws.q, ws);
+  return steps::kIccd;
+}
+
+}  // namespace screwik::native

@@ -1,0 +1,34 @@
+// Operations on joint configurations Θ, the one place every backend and app takes them from
+// (Pinocchio's joint-configuration): the representative to return, limits, distances in
+// unit-free terms, and random configurations (ConfigurationSampler, configuration_sampler.hpp).
+//
+// Every function that takes `first` works on joints [first, first + v.size()) of the robot, so
+// that a group of joints can be handled alone; it allocates nothing.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "screwik/robot.hpp"
+
+namespace screwik {
+
+// An angle wrapped to (−π, π].
+double wrap_angle(double angle);
+
+// The representative of q that solvers return: continuous joints wrapped to (−π, π], limited
+// joints clamped into their limits.
+void normalize(const Robot& robot, Eigen::Ref<Eigen::VectorXd> q, int first = 0);
+
+// Whether a move along `direction` from q takes the joint out of its limits (q sits on one).
+bool leaves_limits(const Joint& joint, double q, double direction);
+
+// ‖v‖ of a joint-space vector with prismatic components divided by the length scale L, so that
+// radians and lengths weigh alike whatever the model's unit.
+double scaled_norm(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& v, int first = 0);
+
+// The distance between a and b: the scaled_norm of their difference, continuous joints compared
+// modulo 2π (their difference wrapped to (−π, π]).
+double configuration_distance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& a,
+                              const Eigen::Ref<const Eigen::VectorXd>& b, int first = 0);
+
+}  // namespace screwik

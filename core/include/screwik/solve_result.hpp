@@ -1,0 +1,65 @@
+// What one solve returns: how it ended, the Θ it returns, the eq-77 errors of that Θ by screwik's
+// own forward kinematics, and optionally a trace of every iteration.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace screwik {
+
+enum class SolveStatus { kConverged, kIterationLimit, kTimeLimit, kLocalMinimum, kInvalidInput };
+// "converged", "iteration_limit", "time_limit", "local_minimum", "invalid_input".
+const char* to_string(SolveStatus status);
+
+// The kind of step an iteration took, as a label ("newton", "damped_gauss_newton", …). Each
+// backend defines its own kinds as constants beside its options (e.g. screwik/backends/native.hpp),
+// so a new backend adds kinds without touching the core. The label must have static storage; kinds
+// compare by label text.
+class StepKind {
+ public:
+  constexpr explicit StepKind(const char* label) : label_(label) {}
+  constexpr const char* label() const { return label_; }
+  friend bool operator==(StepKind a, StepKind b) { return std::strcmp(a.label_, b.label_) == 0; }
+
+ private:
+  const char* label_;
+};
+
+namespace steps {
+inline constexpr StepKind kNone{"none"};    // the seed (iteration 0)
+inline constexpr StepKind kOther{"other"};  // a step the backend does not classify
+}  // namespace steps
+
+inline const char* to_string(StepKind step) { return step.label(); }
+
+struct TraceEntry {
+  int iteration = 0;  // 0 is the seed
+  double f = 0.0;
+  double err_rot = 0.0;
+  double err_pos = 0.0;
+  double elapsed_us = 0.0;
+  StepKind step = steps::kNone;
+};
+
+struct SolveResult {
+  Eigen::VectorXd q;
+  SolveStatus status = SolveStatus::kInvalidInput;
+  std::string message;
+  int iterations = 0;
+  double f = 0.0;
+  double err_rot = 0.0;  // Err_R of eq. 77 at q, by screwik's FK
+  double err_pos = 0.0;  // Err_P of eq. 77 at q, model length units
+  double elapsed_us = 0.0;
+  std::string backend;  // the backend that produced q (in a chain: the one that succeeded)
+  int restart = 0;      // the Solver's restart that produced q (0: the caller's seed)
+  int restarts = 0;     // how many restarts the Solver made in all (0 for a single backend)
+  std::vector<TraceEntry> trace;
+
+  bool converged() const { return status == SolveStatus::kConverged; }
+  // One line: status, errors, iterations, time.
+  std::string brief_report() const;
+};
+
+}  // namespace screwik

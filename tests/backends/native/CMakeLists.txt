@@ -1,0 +1,10 @@
+# The native backends. The component tests reach into backends/native/src (private headers).
+foreach(concept joint_groups joint_decomposition coordinate_descent)
+  screwik_add_test(native_${concept}_test SOURCES ${concept}_test.cpp LIBS screwik::native)
+  target_include_directories(native_${concept}_test PRIVATE ${PROJECT_SOURCE_DIR}/backends/native/src)
+endforeach()
+foreach(concept native_backends levenberg_marquardt paper_simulations)
+  screwik_add_test(native_${concept}_test SOURCES ${concept}_test.cpp LIBS screwik::backends)
+endforeach()
+screwik_add_test(native_allocation_test SOURCES allocation_test.cpp LIBS screwik::native)
+target_link_libraries(native_allocation_test PRIVATE screwik_allocation_counter)

@@ -1,0 +1,82 @@
+// The native backends allocate nothing per solve after warm-up (issue 3), counted by
+// support/allocation_counter (its own executable: the allocator replacement is global).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "screwik/backends/native.hpp"
+#include "screwik/model_file.hpp"
+#include "screwik/product_of_exponentials.hpp"
+#include "screwik/solver.hpp"
+#include "support/allocation_counter.hpp"
+#include "support/random_robots.hpp"
+
+namespace screwik {
+namespace {
+
+TEST(NativeAllocation, SolvesAllocateNothingAfterWarmUp) {
+  BackendRegistry registry;
+  register_native_backends(registry);
+  std::mt19937_64 rng(1);
+  for (const std::string robot_name : {"ur5", "wam7r", "scara", "stanford"}) {
+    const Robot robot = builtin_robot(robot_name);
+    std::vector<Objective> objectives;
+    std::vector<Eigen::VectorXd> seeds;
+    for (int k = 0; k < 10; ++k) {
+      objectives.emplace_back(robot,
+                              forward_kinematics(robot, test::random_configuration(robot, rng)));
+      seeds.push_back(test::random_configuration(robot, rng));
+    }
+    for (const char* name : {"nr", "ccd", "iccd", "niccd", "lm"}) {
+      const auto backend = registry.make(name);
+      const auto ws = backend->make_workspace(robot);
+      RunOptions options;
+      options.max_iterations = 30;
+      options.time_budget_ms = 1000.0;
+      SolveResult result;
+      for (int k = 0; k < 10; ++k) backend->solve(objectives[k], seeds[k], options, *ws, result);
+      const long count = test::allocations_during([&] {
+        for (int k = 0; k < 10; ++k) backend->solve(objectives[k], seeds[k], options, *ws, result);
+      });
+      EXPECT_EQ(count, 0) << name << " on " << robot_name;
+    }
+  }
+}
+
+// The default solver as a motion planner calls it: lm through a Solver, with restarts (each
+// failed attempt copies its result, message included) and a time budget. Once the workspace has
+// seen every message, solving allocates nothing.
+TEST(NativeAllocation, SolverWithRestartsAllocatesNothingAfterWarmUp) {
+  BackendRegistry registry;
+  register_native_backends(registry);
+  const Solver solver({registry.make("lm")});
+  std::mt19937_64 rng(2);
+  for (const std::string robot_name : {"ur5", "wam7r"}) {
+    const Robot robot = builtin_robot(robot_name);
+    std::vector<Objective> objectives;
+    for (int k = 0; k < 20; ++k) {
+      objectives.emplace_back(robot,
+                              forward_kinematics(robot, test::random_configuration(robot, rng)));
+    }
+    const Eigen::VectorXd seed = robot.nominal_configuration();
+    const auto ws = solver.make_workspace(robot);
+    SolverOptions options;
+    options.max_restarts = 50;
+    options.time_budget_ms = 1000.0;
+    SolveResult result;
+    int restarted = 0;
+    for (const Objective& objective : objectives) {
+      solver.solve(objective, seed, options, *ws, result);
+      restarted += result.restarts > 0;
+    }
+    const long count = test::allocations_during([&] {
+      for (const Objective& objective : objectives)
+        solver.solve(objective, seed, options, *ws, result);
+    });
+    EXPECT_EQ(count, 0) << robot_name;
+    if (robot_name == "ur5") EXPECT_GT(restarted, 0) << "no restart happened: the test shows less";
+  }
+}
+
+}  // namespace
+}  // namespace screwik
