@@ -24,7 +24,7 @@ NativeWorkspace::NativeWorkspace(const Robot& robot)
       hessian(robot.dof(), robot.dof()),
       newton_solvers(robot.dof()),
       jacobian(6, robot.dof()),
-      svd(6, robot.dof(), Eigen::ComputeThinU | Eigen::ComputeThinV),
+      svd(6, robot.dof(), Eigen::ComputeFullU | Eigen::ComputeThinV),
       suffix(static_cast<std::size_t>(robot.dof()), Eigen::Matrix4d::Identity()) {}
 
 }  // namespace screwik::native

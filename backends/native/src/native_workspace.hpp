@@ -31,6 +31,8 @@ class NativeWorkspace : public BackendWorkspace {
   DofMatrix hessian;
   NewtonSolvers newton_solvers;
   SpaceJacobian jacobian;
+  // Full U: its 6 rows are fixed, so a thin U of fewer than 6 columns cannot be held (Eigen
+  // asserts); nr uses the first min(6, dof) columns only.
   Eigen::JacobiSVD<SpaceJacobian> svd;
   std::vector<Eigen::Matrix4d> suffix;  // compute_suffixes, for the coordinate sweeps
 };

@@ -8,3 +8,21 @@ foreach(concept native_backends levenberg_marquardt paper_simulations)
 endforeach()
 screwik_add_test(native_allocation_test SOURCES allocation_test.cpp LIBS screwik::native)
 target_link_libraries(native_allocation_test PRIVATE screwik_allocation_counter)
+
+# The core and the native solvers compiled again with assertions on (NDEBUG undefined), for the
+# test above; its own library, so that no assertion-free copy of an inline function is linked in.
+get_target_property(core_dir screwik_core SOURCE_DIR)
+get_target_property(core_sources screwik_core SOURCES)
+get_target_property(native_dir screwik_native SOURCE_DIR)
+get_target_property(native_sources screwik_native SOURCES)
+list(TRANSFORM core_sources PREPEND ${core_dir}/)
+list(TRANSFORM native_sources PREPEND ${native_dir}/)
+add_library(screwik_native_asserted STATIC ${core_sources} ${native_sources})
+target_include_directories(screwik_native_asserted
+  PUBLIC ${core_dir}/include ${native_dir}/include PRIVATE ${native_dir}/src)
+target_link_libraries(screwik_native_asserted PUBLIC Eigen3::Eigen)
+target_compile_options(screwik_native_asserted PUBLIC -UNDEBUG)
+add_executable(native_assertions_test assertions_test.cpp)
+target_link_libraries(native_assertions_test PRIVATE screwik_native_asserted GTest::gtest
+  GTest::gtest_main)
+gtest_discover_tests(native_assertions_test DISCOVERY_TIMEOUT 60)
