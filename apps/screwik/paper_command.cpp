@@ -16,6 +16,7 @@
 #include "screwik/error.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/registry.hpp"
+#include "solver_flags.hpp"
 #include "trajectory.hpp"
 
 namespace screwik::cli {
@@ -261,6 +262,7 @@ void add_paper_command(CLI::App& app, int& exit_code) {
                    "Simulation III: random targets (and initial guesses) per robot")
       ->capture_default_str();
   command->add_option("--random-seed", options->random_seed, "Simulation III's random stream")
+      ->check(unsigned_integer())
       ->capture_default_str();
   command->add_flag("!--no-plots", options->plots,
                     "write only the data and the report (no matplotlib figures)");

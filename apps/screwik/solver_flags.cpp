@@ -1,6 +1,7 @@
 #include "solver_flags.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
@@ -20,22 +21,50 @@ std::vector<std::string> chain_backends(const std::string& chain) {
   }
 }
 
+// A finite number > 0 (strictly) or ≥ 0. CLI11's PositiveNumber and NonNegativeNumber let NaN
+// through, since every comparison with NaN is false.
+CLI::Validator finite_number(bool zero_allowed) {
+  return CLI::Validator(
+      [zero_allowed](const std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value < 0.0 ||
+            (!zero_allowed && value == 0.0)) {
+          return std::string("must be a finite number ") + (zero_allowed ? ">= 0" : "> 0") +
+                 ", got " + text;
+        }
+        return {};
+      },
+      zero_allowed ? "FINITE >= 0" : "FINITE > 0");
+}
+
 }  // namespace
+
+const CLI::Validator& unsigned_integer() {
+  static const CLI::Validator validator(
+      [](const std::string& text) -> std::string {
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+          return c >= '0' && c <= '9';
+        });
+        return digits ? std::string() : "must be an integer >= 0, got " + text;
+      },
+      "UINT");
+  return validator;
+}
 
 void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help) {
   command.add_option("--tol-rot", tol_rot, "bound on Err_R = ||R - R_e||_F (eq. 77)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(true));
   command.add_option("--tol-pos", tol_pos, "bound on Err_P = ||P - P_e|| (eq. 77), model units")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(true));
   command.add_option("--max-iterations", max_iterations, "iteration limit of each backend run")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command
       .add_option("--time-budget-ms", time_budget_ms,
                   "wall-clock budget of one solve (chain and restarts together), ms")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(false));
   command.add_option("--lambda", lambda, "λ of eq. 22 (default: the robot's, eq. 75)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(false));
   command.add_option("--set", settings,
                      "backend setting key=value, for every backend of the chain, or "
                      "backend.key=value, for that backend only (repeatable)");
@@ -44,7 +73,9 @@ void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help)
                   "random restarts after the chain fails from the seed")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  command.add_option("--random-seed", random_seed, random_seed_help)->capture_default_str();
+  command.add_option("--random-seed", random_seed, random_seed_help)
+      ->check(unsigned_integer())
+      ->capture_default_str();
 }
 
 SolverOptions SolverFlags::options(double default_rot, std::optional<double> default_pos) const {

@@ -16,6 +16,10 @@ namespace screwik::cli {
 
 // Each flag's default is SolverOptions{}'s; a command with its own protocol sets the fields
 // before add_to, so that --help shows them.
+// Checks an unsigned integer written without a sign (CLI11 reads "-1" into an unsigned as
+// 2^64 − 1).
+const CLI::Validator& unsigned_integer();
+
 struct SolverFlags {
   std::optional<double> tol_rot;
   std::optional<double> tol_pos;

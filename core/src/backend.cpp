@@ -114,9 +114,10 @@ SolveMonitor::SolveMonitor(const Objective& objective, const RunOptions& options
       start_(Clock::now()),
       tol_rot_(options.tol_rot),
       tol_pos_(options.position_tolerance(objective.robot())) {
-  if (options.time_budget_ms) {
+  const std::optional<double>& budget = options.time_budget_ms;
+  if (budget && *budget >= 0.0 && *budget <= kLongestBudgetMs) {
     deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(
-                             std::chrono::duration<double, std::milli>(*options.time_budget_ms));
+                             std::chrono::duration<double, std::milli>(*budget));
   }
   result_.trace.clear();
   result_.message.clear();
@@ -135,6 +136,10 @@ std::string SolveMonitor::check(const Eigen::VectorXd& seed) const {
   if (!(tol_rot_ >= 0.0) || !(tol_pos_ >= 0.0) || options_.max_iterations < 0) {
     return "tolerances must be >= 0 and max_iterations >= 0";
   }
+  if (options_.time_budget_ms && !(*options_.time_budget_ms >= 0.0)) {
+    return "time_budget_ms must be >= 0 (0: one step), got " +
+           std::to_string(*options_.time_budget_ms);
+  }
   return {};
 }
 
@@ -143,7 +148,11 @@ bool SolveMonitor::converged(const PoseError& error) const {
   return error.rotation <= tol_rot_ && error.position <= tol_pos_;
 }
 
-bool SolveMonitor::out_of_time() const { return deadline_ && Clock::now() >= *deadline_; }
+bool SolveMonitor::out_of_time() {
+  const bool first = !asked_;
+  asked_ = true;
+  return !first && deadline_ && Clock::now() >= *deadline_;
+}
 
 double SolveMonitor::elapsed_us() const {
   return std::chrono::duration<double, std::micro>(Clock::now() - start_).count();

@@ -327,5 +327,36 @@ TEST_F(SolveCommand, SettingScopedToABackendOutsideTheChainFailsNamingIt) {
   EXPECT_NE(run.err.find("nr.stall_iterations"), std::string::npos) << run.err;
 }
 
+// NaN, zero or negative budgets, NaN tolerances and λ, and signed seeds are a malformed command
+// line (exit 2) naming the flag; CLI11's own range checks let NaN through and read "-1" into an
+// unsigned seed as 2^64 − 1.
+TEST_F(SolveCommand, NonFiniteOrNegativeNumbersAreRejectedNamingTheFlag) {
+  const std::vector<std::string> pose = {"solve", "--robot", "ur5", "--pose",
+                                         "400 100 300 1 0 0 0"};
+  for (const auto& [flag, value] :
+       std::vector<std::pair<std::string, std::string>>{{"--time-budget-ms", "nan"},
+                                                        {"--time-budget-ms", "0"},
+                                                        {"--time-budget-ms", "-1"},
+                                                        {"--tol-rot", "nan"},
+                                                        {"--tol-pos", "-1"},
+                                                        {"--lambda", "nan"},
+                                                        {"--lambda", "inf"},
+                                                        {"--random-seed", "-1"}}) {
+    std::vector<std::string> arguments = pose;
+    arguments.insert(arguments.end(), {flag, value});
+    const ProcessResult run = run_screwik(arguments);
+    EXPECT_EQ(run.exit_code, 2) << flag << " " << value;
+    EXPECT_NE(run.err.find(flag), std::string::npos) << run.err;
+  }
+}
+
+// A budget too long for the clock is no budget, not an instant time limit.
+TEST_F(SolveCommand, AnEnormousBudgetIsNoBudget) {
+  const ProcessResult run = run_screwik(
+      {"solve", "--robot", "ur5", "--pose", "400 100 300 1 0 0 0", "--time-budget-ms", "1e300"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("converged"), std::string::npos) << run.out;
+}
+
 }  // namespace
 }  // namespace screwik::test

@@ -240,7 +240,10 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
       status = SolveStatus::kIterationLimit;
       break;
     }
-    const int slice = std::min(parameters_.slice_iterations, options.max_iterations - iterations);
+    // A spent budget (0: one step) gets a slice of one iteration.
+    const bool spent = monitor.remaining_seconds() == 0.0;
+    const int slice = std::min(spent ? 1 : parameters_.slice_iterations,
+                               options.max_iterations - iterations);
     to_kdl_joints(robot, q, k, ws.q_in);
     const SliceOutcome outcome = ws.run_slice(target, static_cast<unsigned>(slice), eps);
     iterations += outcome.iterations;

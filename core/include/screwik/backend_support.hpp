@@ -28,8 +28,9 @@ class SolveMonitor {
 
   // Both tolerances met by these errors (never true when both tolerances are 0).
   bool converged(const PoseError& error) const;
-  // True once the run's time budget is spent.
-  bool out_of_time() const;
+  // True once the run's time budget is spent — but never on the run's first call, so that a
+  // backend asking before each step makes one step even on a budget of 0.
+  bool out_of_time();
   double elapsed_us() const;
   // What is left of the budget in seconds (≥ 0), or nullopt without a budget.
   std::optional<double> remaining_seconds() const;
@@ -56,6 +57,7 @@ class SolveMonitor {
   Clock::time_point start_;
   double tol_rot_, tol_pos_;
   std::optional<Clock::time_point> deadline_;
+  bool asked_ = false;
 };
 
 // Reads key=value settings into the fields of an options struct. Each call names one field; a

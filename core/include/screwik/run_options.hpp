@@ -8,6 +8,9 @@
 
 namespace screwik {
 
+// Longer budgets (about 31.7 years) are no budget: a deadline that far cannot overflow the clock.
+inline constexpr double kLongestBudgetMs = 1e12;
+
 struct RunOptions {
   // Convergence is Err_R ≤ tol_rot and Err_P ≤ tol_pos (paper eq. 77, computed by screwik's FK).
   // Both 0 means "run to the iteration limit".
@@ -16,7 +19,9 @@ struct RunOptions {
   std::optional<double> tol_pos;
   // The backend's outer iterations (what one is, is documented per backend).
   int max_iterations = 100;
-  // Wall-clock budget of this run in ms; unset means none.
+  // Wall-clock budget of this run in ms; unset means none. 0 means one step (an iteration, or
+  // what the backend documents as its unit of work); a budget above kLongestBudgetMs means none.
+  // NaN or negative is invalid input.
   std::optional<double> time_budget_ms;
   // Replaces the objective's λ (eq. 22); unset keeps it.
   std::optional<double> lambda;

@@ -24,7 +24,8 @@ struct SolverOptions {
   std::optional<double> tol_pos;
   // The iteration limit of each backend run.
   int max_iterations = 100;
-  // Wall-clock budget of the whole solve (chain and restarts together) in ms; unset: none.
+  // Wall-clock budget of the whole solve (chain and restarts together) in ms; unset: none. As
+  // RunOptions::time_budget_ms: 0 is one step of the first backend, above kLongestBudgetMs none.
   std::optional<double> time_budget_ms;
   // Random restarts after the chain fails from the seed. One lm run from the nominal seed
   // misses about 11 % of reachable UR5 targets; 100 restarts reach them all (README).

@@ -311,5 +311,33 @@ TEST(NativeBackends, NiccdAndLmDoNotDependOnTheLengthUnit) {
   }
 }
 
+// Budget arithmetic: 0 is one step, a budget too long for the clock is none, NaN or negative is
+// invalid input naming the option.
+TEST(NativeBackends, ABudgetOfZeroIsOneStepAndAnEnormousOneIsNone) {
+  const Robot robot = builtin_robot("wam7r");
+  const test::PaperRobot& paper = test::paper_robot("wam7r");
+  const Objective objective(robot, paper.T_goal_computed);
+  for (const char* name : kNative) {
+    const auto backend = make_backend(name);
+    RunOptions options;
+    options.time_budget_ms = 0.0;
+    const SolveResult one = backend->solve(objective, paper.theta_in.at("in"), options);
+    EXPECT_EQ(one.iterations, 1) << name << ": " << one.brief_report();
+    EXPECT_EQ(one.status, SolveStatus::kTimeLimit) << name << ": " << one.brief_report();
+    options.time_budget_ms = 1e300;
+    const SolveResult none = backend->solve(objective, paper.theta_in.at("in"), options);
+    options.time_budget_ms.reset();
+    const SolveResult unbounded = backend->solve(objective, paper.theta_in.at("in"), options);
+    EXPECT_EQ(none.status, unbounded.status) << name;
+    EXPECT_EQ(none.iterations, unbounded.iterations) << name;
+    for (const double bad : {std::nan(""), -1.0}) {
+      options.time_budget_ms = bad;
+      const SolveResult invalid = backend->solve(objective, paper.theta_in.at("in"), options);
+      EXPECT_EQ(invalid.status, SolveStatus::kInvalidInput) << name;
+      EXPECT_NE(invalid.message.find("time_budget_ms"), std::string::npos) << invalid.message;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace screwik
