@@ -11,7 +11,8 @@ add_library(screwik_core
   src/configuration_sampler.cpp
   src/joint_configuration.cpp
   src/length_unit.cpp
-  src/solver.cpp)
+  src/solver.cpp
+  src/verification.cpp)
 add_library(screwik::core ALIAS screwik_core)
 set_target_properties(screwik_core PROPERTIES EXPORT_NAME core OUTPUT_NAME screwik_core)
 target_include_directories(screwik_core PUBLIC

@@ -9,7 +9,7 @@
 #include "screwik/backend_support.hpp"
 #include "screwik/error.hpp"
 #include "screwik/joint_configuration.hpp"
-#include "screwik/product_of_exponentials.hpp"
+#include "screwik/verification.hpp"
 
 namespace screwik {
 
@@ -160,16 +160,16 @@ void SolveMonitor::record(int iteration, double f, const PoseError& error, StepK
 }
 
 void SolveMonitor::finish(const Eigen::VectorXd& q, const RunEnd& end, Workspace& ws) {
-  const Robot& robot = objective_.robot();
-  forward_kinematics(robot, q, ws);
-  const PoseError error = objective_.pose_error(ws);
+  const Verification verification =
+      verify(objective_.robot(), objective_.target(), q, {tol_rot_, tol_pos_}, ws);
+  const PoseError& error = verification.error;
   result_.f = objective_.value(ws);
   result_.err_rot = error.rotation;
   result_.err_pos = error.position;
   result_.iterations = end.iterations;
   result_.status = end.status;
   result_.message = end.message;
-  if (end.status == SolveStatus::kConverged && !robot.within_limits(q)) {
+  if (end.status == SolveStatus::kConverged && !verification.within_limits) {
     result_.status = SolveStatus::kLocalMinimum;
     result_.message = "solution outside the joint limits";
   } else if (end.status == SolveStatus::kConverged && !converged(error)) {
