@@ -12,7 +12,10 @@ add_library(screwik_core
   src/joint_configuration.cpp
   src/length_unit.cpp
   src/solver.cpp
-  src/verification.cpp)
+  src/verification.cpp
+  src/random_targets.cpp
+  src/trajectory.cpp
+  src/comparison.cpp)
 add_library(screwik::core ALIAS screwik_core)
 set_target_properties(screwik_core PROPERTIES EXPORT_NAME core OUTPUT_NAME screwik_core)
 target_include_directories(screwik_core PUBLIC

@@ -7,9 +7,8 @@ add_executable(screwik
   robot_option.cpp
   number_list.cpp
   target_pose.cpp
-  target_file.cpp
+  json_values.cpp
   solver_flags.cpp
-  random_targets.cpp
   comparison.cpp
   comparison_report.cpp
   comparison_plot.cpp
@@ -17,7 +16,7 @@ add_executable(screwik
   machine_description.cpp
   pose_path.cpp
   letter_f_path.cpp
-  trajectory.cpp
+  trajectory_csv.cpp
   python_plot.cpp
   trajectory_command.cpp
   paper_tables.cpp

@@ -1,5 +1,5 @@
 // `screwik compare`: the same targets from the same seeds for every backend or chain in one run,
-// following ../shared/BENCHMARK.md, with success decided by screwik's FK.
+// following the benchmark protocol (docs/benchmark.md), with success decided by screwik's FK.
 #include <algorithm>
 #include <cctype>
 #include <iostream>
@@ -11,13 +11,14 @@
 #include "comparison_report.hpp"
 #include "machine_description.hpp"
 #include "progress_bar.hpp"
-#include "random_targets.hpp"
 #include "robot_option.hpp"
 #include "screwik/backends.hpp"
+#include "screwik/comparison.hpp"
 #include "screwik/error.hpp"
+#include "screwik/random_targets.hpp"
 #include "screwik/registry.hpp"
+#include "screwik/target_file.hpp"
 #include "solver_flags.hpp"
-#include "target_file.hpp"
 
 namespace screwik::cli {
 namespace {
@@ -77,7 +78,8 @@ bool is_count(const std::string& text) {
 
 int run_compare(const CompareOptions& options) {
   const Robot robot = options.robot.load();
-  const Start start = options.start == "random" ? Start::kRandom : Start::kNominal;
+  const InitialGuess start =
+      options.start == "random" ? InitialGuess::kRandom : InitialGuess::kNominal;
   const ComparisonTolerance tolerance = comparison_tolerance(
       options.tolerance, robot, options.solver.tol_rot, options.solver.tol_pos);
   SolverOptions solver_options = options.solver.options(tolerance.rot, tolerance.pos);
@@ -107,7 +109,9 @@ int run_compare(const CompareOptions& options) {
   std::vector<BackendRun> runs;
   {
     ProgressBar progress(static_cast<int>(targets.size()), "compare " + robot.name());
-    runs = run_comparison(robot, targets, solvers, solver_options, tolerance, progress);
+    runs = run_comparison(
+        robot, targets, solvers, solver_options, tolerance.bounds(),
+        [&](std::size_t done, std::size_t) { progress.update(static_cast<int>(done)); });
   }
 
   ComparisonReport report;

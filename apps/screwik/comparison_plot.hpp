@@ -8,6 +8,7 @@
 
 #include "comparison.hpp"
 #include "comparison_report.hpp"
+#include "screwik/comparison.hpp"
 
 namespace screwik::cli {
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "comparison.hpp"
+#include "screwik/comparison.hpp"
 #include "screwik/solver.hpp"
 
 namespace screwik::cli {

@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "json_values.hpp"
 #include "number_list.hpp"
 #include "robot_option.hpp"
 #include "screwik/product_of_exponentials.hpp"
-#include "target_file.hpp"
 
 namespace screwik::cli {
 namespace {

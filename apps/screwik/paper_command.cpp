@@ -16,7 +16,7 @@
 #include "screwik/error.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/registry.hpp"
-#include "trajectory.hpp"
+#include "trajectory_csv.hpp"
 
 namespace screwik::cli {
 namespace {

@@ -2,15 +2,15 @@
 
 #include <fstream>
 
-#include "comparison.hpp"
 #include "progress_bar.hpp"
-#include "random_targets.hpp"
 #include "screwik/backends.hpp"
+#include "screwik/comparison.hpp"
 #include "screwik/error.hpp"
 #include "screwik/length_unit.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/product_of_exponentials.hpp"
+#include "screwik/random_targets.hpp"
 
 namespace screwik::cli {
 namespace {
@@ -65,7 +65,7 @@ std::vector<SuccessRate> success_rates(const std::vector<std::string>& robots,
     const Robot robot = builtin_robot(name);
     const std::optional<double> metres = metres_per_unit(robot.length_unit());
     const double millimetre = metres ? 1e-3 / *metres : 1.0;
-    const ComparisonTolerance tolerance{"paper", 1e-6, 1e-6 * millimetre, robot.length_unit()};
+    const PoseTolerance tolerance{1e-6, 1e-6 * millimetre};
     SolverOptions options;
     options.tol_rot = tolerance.rot;
     options.tol_pos = tolerance.pos;
@@ -74,11 +74,14 @@ std::vector<SuccessRate> success_rates(const std::vector<std::string>& robots,
     options.random_seed = restart_seed(random_seed);
     std::vector<Solver> solvers;
     for (const std::string& backend : backends) solvers.push_back(make_solver(backend));
-    const std::vector<Target> goals = random_targets(robot, targets, random_seed, Start::kRandom);
+    const std::vector<Target> goals =
+        random_targets(robot, targets, random_seed, InitialGuess::kRandom);
     std::vector<BackendRun> runs;
     {
       ProgressBar progress(targets, "paper: Simulation III, " + name);
-      runs = run_comparison(robot, goals, solvers, options, tolerance, progress);
+      runs = run_comparison(
+          robot, goals, solvers, options, tolerance,
+          [&](std::size_t done, std::size_t) { progress.update(static_cast<int>(done)); });
     }
     for (const BackendRun& run : runs) {
       const BackendSummary summary = summarize(run);

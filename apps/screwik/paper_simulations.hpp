@@ -1,5 +1,6 @@
 // The experiments of the paper's Section 4, as data: traced single solves (Simulations I, II, V)
-// and success rates over random targets (Simulation III). Simulation IV is trajectory.hpp.
+// and success rates over random targets (Simulation III). Simulation IV is
+// screwik/trajectory.hpp.
 #pragma once
 
 #include <cstdint>

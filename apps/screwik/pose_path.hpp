@@ -3,16 +3,12 @@
 // line, times strictly increasing, positions in model units, unit quaternions).
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
 
-namespace screwik::cli {
+#include "screwik/trajectory.hpp"
 
-struct TimedPose {
-  double t = 0.0;  // s
-  Eigen::Matrix4d pose;
-};
+namespace screwik::cli {
 
 // Throws InputError naming the file and the line for a missing or wrong header, a line without
 // exactly 8 numbers, a non-finite value, a quaternion off unit norm (by more than 1e-6), times

@@ -7,13 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "json_values.hpp"
 #include "number_list.hpp"
 #include "robot_option.hpp"
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
 #include "screwik/objective.hpp"
+#include "screwik/target_file.hpp"
 #include "solver_flags.hpp"
-#include "target_file.hpp"
 #include "target_pose.hpp"
 
 namespace screwik::cli {

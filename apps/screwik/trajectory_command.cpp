@@ -15,7 +15,7 @@
 #include "screwik/error.hpp"
 #include "screwik/length_unit.hpp"
 #include "solver_flags.hpp"
-#include "trajectory.hpp"
+#include "trajectory_csv.hpp"
 
 namespace screwik::cli {
 namespace {

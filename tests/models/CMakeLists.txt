@@ -3,6 +3,7 @@ set(models_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../models)
 
 screwik_add_test(model_file_test SOURCES model_file_test.cpp LIBS screwik::models GTest::gmock)
 target_compile_definitions(model_file_test PRIVATE SCREWIK_ROBOTS_DIR="${models_dir}/robots")
+screwik_add_test(target_file_test SOURCES target_file_test.cpp LIBS screwik::models GTest::gmock)
 
 if(SCREWIK_URDF_BUILT)
   screwik_add_test(urdf_test SOURCES urdf_test.cpp LIBS screwik::models GTest::gmock)

@@ -1,16 +1,17 @@
-#include "trajectory.hpp"
+#include "screwik/trajectory.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
+#include "screwik/error.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/pose_error.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/workspace.hpp"
 
-namespace screwik::cli {
+namespace screwik {
 namespace {
 
 // First and second derivatives of q(t) at every point, from the neighbours' values and times.
@@ -48,6 +49,16 @@ bool is_jump(const Robot& robot, const Eigen::VectorXd& from, const Eigen::Vecto
 Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& path,
                             const Solver& solver, const SolverOptions& options,
                             const Eigen::VectorXd& seed, const JumpThreshold& threshold) {
+  if (path.size() < 2) {
+    throw InputError("a trajectory needs at least two poses, got " + std::to_string(path.size()));
+  }
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (!(path[i].t > path[i - 1].t)) {
+      throw InputError("trajectory pose " + std::to_string(i + 1) +
+                       ": times must increase strictly, got t = " + std::to_string(path[i].t) +
+                       " after " + std::to_string(path[i - 1].t));
+    }
+  }
   Trajectory trajectory;
   trajectory.points.reserve(path.size());
   const std::unique_ptr<Solver::Workspace> workspace = solver.make_workspace(robot);
@@ -86,25 +97,4 @@ Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& pa
   return trajectory;
 }
 
-void write_trajectory_csv(const Robot& robot, const Trajectory& trajectory, std::ostream& out) {
-  out << "t,x,y,z,qw,qx,qy,qz,x_fk,y_fk,z_fk";
-  for (const char* prefix : {"q", "dq", "ddq"}) {
-    for (int j = 1; j <= robot.dof(); ++j) out << ',' << prefix << j;
-  }
-  out << ",err_rot,err_pos,status,iterations,solve_us,jump\n";
-  out.precision(17);
-  for (const TrajectoryPoint& point : trajectory.points) {
-    const Eigen::Matrix4d& pose = point.target.pose;
-    const Eigen::Quaterniond rotation(Eigen::Matrix3d(pose.topLeftCorner<3, 3>()));
-    out << point.target.t << ',' << pose(0, 3) << ',' << pose(1, 3) << ',' << pose(2, 3) << ','
-        << rotation.w() << ',' << rotation.x() << ',' << rotation.y() << ',' << rotation.z();
-    for (int k = 0; k < 3; ++k) out << ',' << point.achieved_position[k];
-    for (const Eigen::VectorXd* values : {&point.q, &point.velocity, &point.acceleration}) {
-      for (int j = 0; j < robot.dof(); ++j) out << ',' << (*values)[j];
-    }
-    out << ',' << point.err_rot << ',' << point.err_pos << ',' << to_string(point.status) << ','
-        << point.iterations << ',' << point.solve_us << ',' << (point.jump ? 1 : 0) << '\n';
-  }
-}
-
-}  // namespace screwik::cli
+}  // namespace screwik

@@ -4,15 +4,18 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <ostream>
-#include <string>
 #include <vector>
 
-#include "pose_path.hpp"
 #include "screwik/robot.hpp"
 #include "screwik/solver.hpp"
 
-namespace screwik::cli {
+namespace screwik {
+
+// One pose of a path and the time it is to be reached at.
+struct TimedPose {
+  double t = 0.0;  // s
+  Eigen::Matrix4d pose;
+};
 
 struct TrajectoryPoint {
   TimedPose target;
@@ -44,13 +47,10 @@ struct JumpThreshold {
 
 // Solves every pose of `path` in order, the first from `seed`, each next one from the previous
 // solution. Velocities are central differences (one-sided at the ends) and accelerations second
-// differences on the path's own (possibly non-uniform) times.
+// differences on the path's own (possibly non-uniform) times. Throws InputError for a path of
+// fewer than two poses or with times that do not increase.
 Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& path,
                             const Solver& solver, const SolverOptions& options,
                             const Eigen::VectorXd& seed, const JumpThreshold& threshold);
 
-// Header: t,x,y,z,qw,qx,qy,qz (target), x_fk,y_fk,z_fk (achieved), q1..qn, dq1..dqn, ddq1..ddqn,
-// err_rot,err_pos,status,iterations,solve_us,jump (0 or 1).
-void write_trajectory_csv(const Robot& robot, const Trajectory& trajectory, std::ostream& out);
-
-}  // namespace screwik::cli
+}  // namespace screwik

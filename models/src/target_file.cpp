@@ -1,13 +1,15 @@
-#include "target_file.hpp"
+#include "screwik/target_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "screwik/error.hpp"
-#include "target_pose.hpp"
+#include "screwik/lie_group.hpp"
 
-namespace screwik::cli {
+namespace screwik {
 namespace {
 
 using nlohmann::json;
@@ -50,6 +52,33 @@ Eigen::VectorXd parse_seed(const json& value, const Robot& robot, const std::str
 
 }  // namespace
 
+AcceptedPose accept_target_pose(const Eigen::Matrix4d& pose, bool orthonormalize,
+                                const std::string& where) {
+  if (!pose.allFinite()) throw InputError(where + ": the pose contains NaN or infinity");
+  if (pose.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
+    throw InputError(where + ": the last row of the pose must be [0, 0, 0, 1]");
+  }
+  AcceptedPose accepted{pose, 0.0};
+  const Eigen::Matrix3d rotation = pose.topLeftCorner<3, 3>();
+  if (orthonormalize) {
+    const Eigen::Matrix3d projected = project_to_so3(rotation);
+    accepted.pose.topLeftCorner<3, 3>() = projected;
+    accepted.projection_distance = (projected - rotation).norm();
+    return accepted;
+  }
+  const double error = orthonormality_error(rotation);
+  if (error > kRotationTolerance || rotation.determinant() <= 0.0) {
+    char message[256];
+    std::snprintf(message, sizeof message,
+                  ": the rotation is not in SO(3) (||R^T R - I|| = %.3g, det R = %.6g; allowed: "
+                  "||R^T R - I|| <= %g and det R > 0); pass --orthonormalize to project it onto "
+                  "SO(3)",
+                  error, rotation.determinant(), kRotationTolerance);
+    throw InputError(where + message);
+  }
+  return accepted;
+}
+
 TargetFile read_target_file(const std::string& path, const Robot& robot, bool orthonormalize) {
   std::ifstream in(path);
   if (!in) throw InputError("cannot open targets file '" + path + "'");
@@ -58,7 +87,7 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
   json doc;
   try {
     doc = json::parse(text.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   if (!doc.is_object() || !doc.contains("targets") || !doc["targets"].is_array()) {
@@ -96,16 +125,21 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
   return file;
 }
 
-nlohmann::ordered_json pose_to_json(const Eigen::Matrix4d& pose) {
-  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (int r = 0; r < 4; ++r) rows.push_back({pose(r, 0), pose(r, 1), pose(r, 2), pose(r, 3)});
-  return rows;
+void write_target_file(const std::string& path, const std::vector<Target>& targets) {
+  json list = json::array();
+  for (const Target& target : targets) {
+    json pose = json::array();
+    for (int r = 0; r < 4; ++r) {
+      pose.push_back({target.pose(r, 0), target.pose(r, 1), target.pose(r, 2), target.pose(r, 3)});
+    }
+    json item = {{"pose", std::move(pose)}};
+    if (target.seed) item["seed"] = std::vector<double>(target.seed->begin(), target.seed->end());
+    list.push_back(std::move(item));
+  }
+  std::ofstream out(path);
+  if (!out) throw InputError("cannot write targets file '" + path + "'");
+  out << json{{"targets", std::move(list)}}.dump(2) << '\n';
+  if (!out) throw InputError("failed writing targets file '" + path + "'");
 }
 
-nlohmann::ordered_json vector_to_json(const Eigen::VectorXd& values) {
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (double v : values) list.push_back(v);
-  return list;
-}
-
-}  // namespace screwik::cli
+}  // namespace screwik

@@ -1,4 +1,4 @@
-#include "random_targets.hpp"
+#include "screwik/random_targets.hpp"
 
 #include <random>
 
@@ -6,35 +6,34 @@
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/workspace.hpp"
 
-namespace screwik::cli {
+namespace screwik {
 namespace {
 
-Eigen::VectorXd start_configuration(const Robot& robot, ConfigurationSampler& sampler,
-                                    Start start) {
-  return start == Start::kNominal ? robot.nominal_configuration() : sampler.sample(robot);
+Eigen::VectorXd initial_guess(const Robot& robot, ConfigurationSampler& sampler,
+                              InitialGuess guess) {
+  return guess == InitialGuess::kNominal ? robot.nominal_configuration() : sampler.sample(robot);
 }
 
 }  // namespace
 
 std::vector<Target> random_targets(const Robot& robot, int count, std::uint64_t random_seed,
-                                   Start start) {
+                                   InitialGuess guess) {
   ConfigurationSampler sampler(random_seed);
   Workspace ws(robot);
   std::vector<Target> targets;
   targets.reserve(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
     const Eigen::VectorXd goal = sampler.sample(robot);
-    targets.push_back(
-        {forward_kinematics(robot, goal, ws), start_configuration(robot, sampler, start)});
+    targets.push_back({forward_kinematics(robot, goal, ws), initial_guess(robot, sampler, guess)});
   }
   return targets;
 }
 
 void fill_missing_seeds(const Robot& robot, std::vector<Target>& targets, std::uint64_t random_seed,
-                        Start start) {
+                        InitialGuess guess) {
   ConfigurationSampler sampler(random_seed);
   for (Target& target : targets) {
-    if (!target.seed) target.seed = start_configuration(robot, sampler, start);
+    if (!target.seed) target.seed = initial_guess(robot, sampler, guess);
   }
 }
 
@@ -42,4 +41,4 @@ void fill_missing_seeds(const Robot& robot, std::vector<Target>& targets, std::u
 // output is unrelated to the SplitMix64 stream that ConfigurationSampler(random_seed) walks.
 std::uint64_t restart_seed(std::uint64_t random_seed) { return std::mt19937_64(random_seed)(); }
 
-}  // namespace screwik::cli
+}  // namespace screwik

@@ -1,0 +1,91 @@
+#include "screwik/comparison.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+#include "screwik/error.hpp"
+#include "screwik/objective.hpp"
+#include "screwik/workspace.hpp"
+
+namespace screwik {
+
+std::vector<BackendRun> run_comparison(const Robot& robot, const std::vector<Target>& targets,
+                                       const std::vector<Solver>& solvers,
+                                       const SolverOptions& options, const PoseTolerance& tolerance,
+                                       const ComparisonProgress& progress) {
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    if (!targets[t].seed) {
+      throw InputError("run_comparison: target " + std::to_string(t + 1) + " has no seed");
+    }
+  }
+  using Clock = std::chrono::steady_clock;
+  std::vector<BackendRun> runs(solvers.size());
+  std::vector<std::unique_ptr<Solver::Workspace>> workspaces;
+  for (std::size_t b = 0; b < solvers.size(); ++b) {
+    runs[b].name = solvers[b].name();
+    runs[b].outcomes.resize(targets.size());
+    workspaces.push_back(solvers[b].make_workspace(robot));
+  }
+  Workspace check(robot);
+  SolveResult result;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const Objective objective(robot, targets[t].pose);
+    for (std::size_t b = 0; b < solvers.size(); ++b) {
+      const Clock::time_point start = Clock::now();
+      solvers[b].solve(objective, *targets[t].seed, options, *workspaces[b], result);
+      const Clock::time_point end = Clock::now();
+
+      TargetOutcome& outcome = runs[b].outcomes[t];
+      outcome.time_us = std::chrono::duration<double, std::micro>(end - start).count();
+      outcome.iterations = result.iterations;
+      outcome.restarts = result.restarts;
+      outcome.success = verify(robot, targets[t].pose, result.q, tolerance, check).reached();
+      if (!outcome.success) {
+        outcome.failure = result.converged() ? "rejected_by_fk" : to_string(result.status);
+      }
+    }
+    if (progress) progress(t + 1, targets.size());
+  }
+  return runs;
+}
+
+TimeStatistics time_statistics(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  TimeStatistics stats;
+  stats.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(n);
+  stats.median = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(n)));
+  stats.p95 = values[std::max<std::size_t>(rank, 1) - 1];
+  stats.max = values.back();
+  return stats;
+}
+
+BackendSummary summarize(const BackendRun& run) {
+  BackendSummary summary;
+  summary.name = run.name;
+  summary.targets = static_cast<int>(run.outcomes.size());
+  std::vector<double> times;
+  double iterations = 0.0, restarts = 0.0;
+  for (const TargetOutcome& outcome : run.outcomes) {
+    times.push_back(outcome.time_us);
+    iterations += outcome.iterations;
+    restarts += outcome.restarts;
+    if (outcome.success) {
+      ++summary.successes;
+    } else {
+      ++summary.failures[outcome.failure];
+    }
+  }
+  const double n = static_cast<double>(summary.targets);
+  summary.success_rate = summary.successes / n;
+  summary.time_us = time_statistics(std::move(times));
+  summary.mean_iterations = iterations / n;
+  summary.mean_restarts = restarts / n;
+  return summary;
+}
+
+}  // namespace screwik

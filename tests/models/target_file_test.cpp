@@ -1,0 +1,165 @@
+// The targets file: written then read back exactly, and every malformed input an InputError that
+// names the file, the target and the field.
+#include "screwik/target_file.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "screwik/error.hpp"
+#include "screwik/model_file.hpp"
+
+namespace screwik {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("screwik_target_file_test_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+std::string file_with(const std::string& name, const std::string& text) {
+  const std::string path = temp_path(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string read_error(const std::string& path, const Robot& robot, bool orthonormalize = false) {
+  try {
+    read_target_file(path, robot, orthonormalize);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError for " << path;
+  return "";
+}
+
+constexpr char kIdentity[] = "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]";
+
+TEST(TargetFile, WrittenThenReadBackExactly) {
+  const Robot robot = builtin_robot("3r");
+  Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+  const double c = std::cos(0.1), s = std::sin(0.1);
+  pose.topLeftCorner<2, 2>() << c, -s, s, c;
+  pose.topRightCorner<3, 1>() << 1.0 / 3.0, -1e-17, 123456.789;
+  Eigen::VectorXd seed(3);
+  seed << 0.1, -2.0 / 7.0, 3.0;
+  const std::vector<Target> targets = {{pose, seed}, {Eigen::Matrix4d::Identity(), std::nullopt}};
+  const std::string path = temp_path("round_trip.json");
+  write_target_file(path, targets);
+
+  const TargetFile file = read_target_file(path, robot, false);
+  ASSERT_EQ(file.targets.size(), 2u);
+  EXPECT_EQ(file.targets[0].pose, pose);
+  ASSERT_TRUE(file.targets[0].seed.has_value());
+  EXPECT_EQ(*file.targets[0].seed, seed);
+  EXPECT_EQ(file.targets[1].pose, Eigen::Matrix4d::Identity());
+  EXPECT_FALSE(file.targets[1].seed.has_value());
+  EXPECT_EQ(file.largest_projection_target, -1);
+  std::filesystem::remove(path);
+}
+
+TEST(TargetFile, WriteToAnUnwritablePathIsAnInputError) {
+  EXPECT_THROW(write_target_file("/nonexistent-dir/targets.json", {}), InputError);
+}
+
+TEST(TargetFile, OrthonormalizeProjectsAndReportsTheLargestMove) {
+  const Robot robot = builtin_robot("3r");
+  const std::string path = file_with(
+      "orthonormalize.json", std::string("{\"targets\": [{\"pose\": ") + kIdentity +
+                                 "}, {\"pose\": [[1.001,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]}");
+  EXPECT_THAT(read_error(path, robot), AllOf(HasSubstr(path), HasSubstr("target 2"),
+                                             HasSubstr("SO(3)"), HasSubstr("--orthonormalize")));
+  const TargetFile file = read_target_file(path, robot, true);
+  EXPECT_EQ(file.largest_projection_target, 1);
+  EXPECT_NEAR(file.largest_projection, 0.001, 1e-9);
+  EXPECT_TRUE(file.targets[1].pose.isIdentity(1e-12));
+  std::filesystem::remove(path);
+}
+
+struct Malformed {
+  const char* name;
+  std::string text;
+  std::vector<std::string> expected;  // substrings of the message besides the path
+};
+
+TEST(TargetFile, EveryMalformedInputNamesTheFileTheTargetAndTheField) {
+  const Robot robot = builtin_robot("3r");
+  const std::string pose = std::string("\"pose\": ") + kIdentity;
+  const std::vector<Malformed> cases = {
+      {"not_json", "{\"targets\": [", {"not valid JSON"}},
+      {"no_targets", "{}", {"\"targets\""}},
+      {"targets_not_array", "{\"targets\": 1}", {"\"targets\""}},
+      {"unknown_top_key", "{\"targets\": [{" + pose + "}], \"extra\": 1}", {"'extra'"}},
+      {"empty", "{\"targets\": []}", {"'targets' is empty"}},
+      {"target_not_object", "{\"targets\": [{" + pose + "}, 3]}", {"target 2", "'pose'"}},
+      {"unknown_target_key",
+       "{\"targets\": [{" + pose + ", \"speed\": 1}]}",
+       {"target 1", "'speed'"}},
+      {"missing_pose", "{\"targets\": [{\"seed\": [0,0,0]}]}", {"target 1", "'pose'"}},
+      {"pose_three_rows",
+       "{\"targets\": [{\"pose\": [[1,0,0,0],[0,1,0,0],[0,0,1,0]]}]}",
+       {"target 1", "'pose'", "4x4"}},
+      {"pose_short_row",
+       "{\"targets\": [{\"pose\": [[1,0,0,0],[0,1,0],[0,0,1,0],[0,0,0,1]]}]}",
+       {"target 1", "'pose'", "4x4"}},
+      {"pose_string_entry",
+       "{\"targets\": [{\"pose\": [[1,0,0,\"x\"],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]}",
+       {"target 1", "'pose'[0][3]", "must be a number"}},
+      {"pose_number_overflow",
+       "{\"targets\": [{\"pose\": [[1,0,0,1e999],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]}",
+       {"not valid JSON"}},
+      {"pose_last_row",
+       "{\"targets\": [{\"pose\": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,1,1]]}]}",
+       {"target 1", "last row"}},
+      {"pose_reflection",
+       "{\"targets\": [{\"pose\": [[-1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}]}",
+       {"target 1", "SO(3)"}},
+      {"seed_not_array",
+       "{\"targets\": [{" + pose + ", \"seed\": 0}]}",
+       {"target 1", "'seed'", "array"}},
+      {"seed_wrong_length",
+       "{\"targets\": [{" + pose + ", \"seed\": [0,0]}]}",
+       {"target 1", "'seed'", "2 values", "3 joints"}},
+      {"seed_string_entry",
+       "{\"targets\": [{" + pose + ", \"seed\": [0,\"a\",0]}]}",
+       {"target 1", "'seed'[1]", "must be a number"}},
+  };
+  for (const Malformed& c : cases) {
+    const std::string path = file_with(std::string(c.name) + ".json", c.text);
+    const std::string message = read_error(path, robot);
+    EXPECT_THAT(message, HasSubstr(path)) << c.name;
+    for (const std::string& part : c.expected) {
+      EXPECT_THAT(message, HasSubstr(part)) << c.name;
+    }
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(TargetFile, MissingFileIsAnInputErrorNamingIt) {
+  const Robot robot = builtin_robot("3r");
+  const std::string path = temp_path("does_not_exist.json");
+  EXPECT_THAT(read_error(path, robot), HasSubstr(path));
+}
+
+TEST(TargetFile, AcceptTargetPoseChecksTheRigidTransform) {
+  Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+  EXPECT_EQ(accept_target_pose(pose, false, "here").pose, pose);
+  pose(0, 0) = std::nan("");
+  EXPECT_THROW(accept_target_pose(pose, false, "here"), InputError);
+  pose = Eigen::Matrix4d::Identity();
+  pose(1, 1) = 1.0 + 2.0 * kRotationTolerance;
+  EXPECT_THROW(accept_target_pose(pose, false, "here"), InputError);
+  EXPECT_GT(accept_target_pose(pose, true, "here").projection_distance, 0.0);
+}
+
+}  // namespace
+}  // namespace screwik
