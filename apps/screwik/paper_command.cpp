@@ -17,7 +17,7 @@
 #include "screwik/model_file.hpp"
 #include "screwik/registry.hpp"
 #include "solver_flags.hpp"
-#include "trajectory.hpp"
+#include "trajectory_csv.hpp"
 
 namespace screwik::cli {
 namespace {
