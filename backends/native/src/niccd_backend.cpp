@@ -74,12 +74,10 @@ StepKind NiccdBackend::iterate(const Objective& objective, const NiccdOptions& p
         state.newton_allowed = false;
       } else {
         // Lines 23–30: stuck with both; one ICCD pass with λ scaled by t to leave the basin.
-        // Two changes to the printed rule, both measured on Simulation III (UR5, 500 random
-        // targets and seeds): the error that is still large gets the weight (t grows when
-        // RErr < λ·PErr; the printed rule shrinks it, and compares RErr with the unweighted
-        // PErr, which depends on the length unit), by a factor of 1000 rather than 2, and t
-        // carries over from one escape to the next instead of returning to 1 when Newton
-        // stalls. Printed rule: 89.8 % success; this one: 95.4 %.
+        // The error that is still large gets the weight: t grows by rescale_factor when
+        // RErr < λ·PErr (a test that does not depend on the length unit) and shrinks otherwise,
+        // and t carries over from one escape to the next. The printed rule differs on each
+        // count and succeeds less often (docs/native-solvers.md).
         const double rotation = objective.rotation_error_sq(kin);
         const double position = objective.lambda() * objective.position_error_sq(kin);
         state.t = rotation < position ? state.t * parameters.rescale_factor
@@ -88,15 +86,11 @@ StepKind NiccdBackend::iterate(const Objective& objective, const NiccdOptions& p
         ws.q_iccd = *next;
         iccd_pass(rescaled, parameters, ws.q_iccd, ws);
         // Once t has grown so far that the pass minimises one error alone, a larger t lands on
-        // the same point and Newton returns to the same minimum: on random limited chains every
-        // failure looped so until the iteration limit. When the pass lands where the previous
-        // one did (f within a relative 1e-6), turn one revolute joint by π instead, taking in
-        // turn the joints with the largest |∂f_t/∂θᵢ| (where rotation and position pull
-        // hardest against each other: at a stationary point of f, ∇f_t = (t − 1)λ∇PErr).
-        // 300 random 5–8-joint limited chains, single runs: 221 → 279 converged; Simulation III
-        // UR5 96.0 → 96.4 %. (A random joint did as well. Stopping at the loop instead, for the
-        // Solver's restarts to take over, left single runs at 221 and, with 10 restarts, cost
-        // niccd+nr 44 % more iterations.)
+        // the same point and Newton returns to the same minimum, until the iteration limit. So
+        // when the pass lands where the previous one did (f within a relative 1e-6), turn one
+        // revolute joint by π instead (not in the paper; docs/native-solvers.md), taking in turn
+        // the joints with the largest |∂f_t/∂θᵢ|: where rotation and position pull hardest
+        // against each other (at a stationary point of f, ∇f_t = (t − 1)λ∇PErr).
         const double f_escape = objective.value(ws.q_iccd, kin);
         step = steps::kRescaledIccd;
         if (std::abs(f_escape - state.f_last_escape) <= 1e-6 * f_escape) {

@@ -26,8 +26,8 @@ struct SolverOptions {
   int max_iterations = 100;
   // Wall-clock budget of the whole solve (chain and restarts together) in ms; unset: none.
   std::optional<double> time_budget_ms;
-  // Random restarts after the chain fails from the seed. One lm run from the nominal seed
-  // misses about 11 % of reachable UR5 targets; 100 restarts reach them all (README).
+  // Random restarts after the chain fails from the seed. A single run misses some reachable
+  // targets that a restart from another seed reaches (docs/native-solvers.md).
   int max_restarts = 100;
   // Seeds the restarts' generator.
   std::uint64_t random_seed = 1;

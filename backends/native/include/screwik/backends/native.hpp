@@ -48,7 +48,7 @@ struct NativeOptions {
 // How a Newton step treats a Hessian that is not positive definite (iccd, niccd).
 enum class NewtonMode {
   // Eigenvalues inverted by magnitude, backtracked, with descent fallbacks (the default; see
-  // the README's "The native solvers").
+  // docs/native-solvers.md).
   kSafeguarded,
   // Eq. 10 as printed: −pinv(H)∇f, taken whole.
   kPseudoinverse,
