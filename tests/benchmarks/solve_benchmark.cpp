@@ -1,4 +1,4 @@
-// Whole solves on random reachable targets (standard tolerance of ../shared/BENCHMARK.md:
+// Whole solves on random reachable targets (standard tolerance of docs/benchmark.md:
 // Err_R ≤ 1e-5, Err_P ≤ 0.01 mm): single native-backend runs from random seeds (100 iterations),
 // and Solver chains with restarts on random mixed chains. The success rate is reported as a
 // counter beside the time, since a fast failure is no success. Cross-backend comparisons on one
@@ -60,11 +60,11 @@ BENCHMARK_CAPTURE(Solve, niccd_wam7r, "niccd", "wam7r");
 BENCHMARK_CAPTURE(Solve, lm_wam7r, "lm", "wam7r");
 
 // One random reachable target on each of kMixedChains random 5–8-joint chains mixing revolute and
-// prismatic joints with limits, from the nominal seed, solved by a Solver chain on the
-// ../shared/BENCHMARK.md protocol (standard tolerance, 5 ms budget, restarts until it binds):
-// issue 4's "random mixed chains". Each chain is solved once (the iteration count is fixed), so
-// `success` is over kMixedChains distinct chains; the time is the solve alone (the per-robot
-// workspace is made outside the clock) and includes failures, which take the whole budget.
+// prismatic joints with limits, from the nominal seed, solved by a Solver chain on the protocol of
+// docs/benchmark.md (standard tolerance, 5 ms budget, restarts until it binds): the README's "mixed
+// chains". Each chain is solved once (the iteration count is fixed), so `success` is over
+// kMixedChains distinct chains; the time is the solve alone (the per-robot workspace is made
+// outside the clock) and includes failures, which take the whole budget.
 constexpr int kMixedChains = 1000;
 
 struct MixedChainProblem {

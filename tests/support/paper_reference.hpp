@@ -1,5 +1,5 @@
-// The paper's printed data (Tables 1–4, eqs. 76 and 78), read from tests/data/paper_robots.json,
-// a copy of ../shared/reference/paper_robots.json.
+// The paper's printed data, read from tests/data/paper_robots.json: a copy of the paper's tables
+// (Tables 1–4) and of the goal poses of eqs. 76 and 78.
 #pragma once
 
 #include <Eigen/Core>

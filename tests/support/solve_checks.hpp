@@ -1,5 +1,5 @@
 // The checks the backend tests apply to a result: screwik's own FK of the returned Θ, never the
-// backend's claim, against the standard tolerance of BENCHMARK.md.
+// backend's claim, against the standard tolerance of docs/benchmark.md.
 #pragma once
 
 #include "screwik/backend.hpp"
@@ -8,7 +8,7 @@
 
 namespace screwik::test {
 
-// The standard tolerance of BENCHMARK.md for the paper's models (mm).
+// The standard tolerance of docs/benchmark.md for the paper's models (mm).
 inline RunOptions standard_options(int max_iterations) {
   RunOptions options;
   options.tol_rot = 1e-5;

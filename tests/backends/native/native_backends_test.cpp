@@ -138,8 +138,7 @@ TEST(NativeBackends, ReturnedConfigurationsAreWithinLimitsAndContinuousJointsWra
 TEST(NativeBackends, NiccdSolvesRandomMixedChainsAboutAsOftenAsNewtonRaphson) {
   // Random 6–8 joint chains (parallel revolute runs, non-perpendicular prismatic runs, random
   // axes) from random seeds, 100 iterations, default tolerances; every result checked by FK.
-  // Measured on 200 chains: NICCD 190, NR 131 (NICCD 154 before its half-turn escape, 137 before
-  // its Newton steps were taken in L-scaled units). Single seeds fail often on such chains: the
+  // Observed on these 200 chains: NICCD 190, NR 131. Single seeds fail often on such chains: the
   // Solver's restarts are what make them reliable (tests/core/solver).
   std::mt19937_64 rng(7);
   int niccd = 0, nr = 0;
@@ -181,11 +180,8 @@ TEST(NativeBackends, NiccdStopsOnlyWhereTheProjectedGradientVanishesOnRandomLimi
   // Random 5–8-joint chains with limits, mixed revolute and prismatic, from the nominal seed,
   // 100 iterations at the standard tolerance: a run that fails must have reached a stationary
   // point of f within the limits (one the escapes could not leave), not be creeping.
-  // Measured on these 300 chains: 279 converge; of the rest, the largest projected gradient is
-  // 3e-11. Before the half-turn escape, 221 converged (every failure looped between the same
-  // minimum and the same rescaled-pass landing point); before Newton steps left out the joints
-  // held at a limit and were taken in L-scaled units, 194 converged and 65 failures ended with a
-  // projected gradient above 1e-6 (up to 0.08).
+  // Observed on these 300 chains: 279 converge; of the rest, the largest projected gradient is
+  // 3e-11 (docs/native-solvers.md has what the escapes and the projected Newton step changed).
   std::mt19937_64 rng(31);
   int converged = 0;
   for (int trial = 0; trial < 300; ++trial) {

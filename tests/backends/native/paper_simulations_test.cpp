@@ -1,6 +1,6 @@
 // The paper's simulations (Section 4) as specifications, with the data of
-// ../shared/reference/paper_robots.json (copied to tests/data). Every result is checked by
-// screwik's own forward kinematics, never by a backend's claim.
+// tests/data/paper_robots.json, a copy of the paper's tables (Tables 1–4). Every result is
+// checked by screwik's own forward kinematics, never by a backend's claim.
 #include <gtest/gtest.h>
 
 #include <cstdio>
