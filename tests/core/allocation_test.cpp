@@ -1,4 +1,4 @@
-// The hot path allocates nothing after warm-up (issue 2): every evaluation writes into a
+// The hot path allocates nothing after warm-up: every evaluation writes into a
 // preallocated Workspace and caller-owned outputs (counted by support/allocation_counter).
 #include <gtest/gtest.h>
 

@@ -31,7 +31,7 @@ static_assert(!std::is_constructible_v<Objective, Robot, const Eigen::Matrix4d&>
 static_assert(!std::is_constructible_v<Objective, Robot&&, const Eigen::Matrix4d&, double>);
 static_assert(std::is_constructible_v<Objective, const Robot&, const Eigen::Matrix4d&>);
 static_assert(std::is_constructible_v<Objective, Robot&, const Eigen::Matrix4d&, double>);
-// ‖analytic − finite difference‖ ≤ kTolerance · max(1, ‖analytic‖) (issue 2).
+// ‖analytic − finite difference‖ ≤ kTolerance · max(1, ‖analytic‖).
 constexpr double kTolerance = 1e-6;
 
 // Largest relative finite-difference errors seen for one robot.

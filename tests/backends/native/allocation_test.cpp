@@ -1,4 +1,4 @@
-// The native backends allocate nothing per solve after warm-up (issue 3), counted by
+// The native backends allocate nothing per solve after warm-up, counted by
 // support/allocation_counter (its own executable: the allocator replacement is global).
 #include <gtest/gtest.h>
 

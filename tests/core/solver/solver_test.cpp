@@ -231,8 +231,8 @@ TEST(Solver, RandomMixedChainsAreSolvedWithRestartsAndAFallback) {
 }
 
 TEST(Solver, LmWithRestartsSolvesRandomMixedChainsWithLimits) {
-  // The default solver on issue 4's chains (5–8 mixed joints, limits, nominal seed), at the strict
-  // tolerance, with the restart count as the only bound, so the outcome is deterministic.
+  // The default solver on random mixed chains (5–8 mixed joints, limits, nominal seed), at the
+  // strict tolerance, with the restart count as the only bound, so the outcome is deterministic.
   // Observed: 300 of 300, a mean of about 0.5 restarts (tests/benchmarks: SolveMixedChains).
   std::mt19937_64 rng(31);
   const Solver solver = make_solver("lm");
