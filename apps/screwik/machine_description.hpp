@@ -1,4 +1,4 @@
-// What a benchmark report states about where it ran (../shared/BENCHMARK.md): the CPU, the
+// What a benchmark report states about where it ran (docs/benchmark.md): the CPU, the
 // number of hardware threads and the build type.
 #pragma once
 
