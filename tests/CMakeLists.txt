@@ -19,11 +19,22 @@ add_library(screwik_backend_conformance OBJECT support/backend_conformance.cpp)
 target_link_libraries(screwik_backend_conformance PUBLIC screwik_test_support screwik::backends
   screwik::models GTest::gtest)
 
-# screwik_add_test(NAME SOURCES a.cpp b.cpp LIBS lib…): one executable, its tests discovered.
+# The main of the tests that make backends by name: it calls register_builtin_backends() first.
+add_library(screwik_builtin_backends_main OBJECT support/builtin_backends_main.cpp)
+target_link_libraries(screwik_builtin_backends_main PUBLIC screwik::backends GTest::gtest)
+
+# screwik_add_test(NAME [BUILTIN_BACKENDS] SOURCES a.cpp b.cpp LIBS lib…): one executable, its
+# tests discovered. BUILTIN_BACKENDS: linked with screwik::backends, every built backend registered
+# before the tests run (else GoogleTest's main).
 function(screwik_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "BUILTIN_BACKENDS" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE screwik_test_support ${T_LIBS} GTest::gtest GTest::gtest_main)
+  if(T_BUILTIN_BACKENDS)
+    set(main screwik_builtin_backends_main)
+  else()
+    set(main GTest::gtest_main)
+  endif()
+  target_link_libraries(${name} PRIVATE screwik_test_support ${T_LIBS} GTest::gtest ${main})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -34,6 +34,7 @@ void Solve(benchmark::State& state, const std::string& backend_name,
                             forward_kinematics(robot, test::random_configuration(robot, rng)));
     seeds.push_back(test::random_configuration(robot, rng));
   }
+  register_builtin_backends();  // idempotent: nothing registers itself
   const auto backend = make_backend(backend_name);
   const auto ws = backend->make_workspace(robot);
   RunOptions options;
@@ -90,6 +91,7 @@ const std::vector<MixedChainProblem>& mixed_chain_problems() {
 enum class Tolerance { kStandard, kStrict };
 
 void SolveMixedChains(benchmark::State& state, const std::string& chain, Tolerance tolerance) {
+  register_builtin_backends();
   std::optional<Solver> solver;
   try {
     solver.emplace(make_solver(chain));

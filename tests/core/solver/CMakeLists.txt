@@ -1,1 +1,1 @@
-screwik_add_test(core_solver_test SOURCES solver_test.cpp LIBS screwik::backends)
+screwik_add_test(core_solver_test BUILTIN_BACKENDS SOURCES solver_test.cpp)

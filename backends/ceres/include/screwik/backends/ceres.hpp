@@ -27,7 +27,7 @@
 namespace screwik {
 
 // Registers ceres-lm and ceres-dogleg.
-void register_ceres_backends(BackendRegistry& registry);
+void register_ceres_backends(BackendRegistry& registry = BackendRegistry::global());
 
 // ceres-lm's and ceres-dogleg's options.
 struct CeresOptions {

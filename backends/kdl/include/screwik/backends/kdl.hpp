@@ -46,7 +46,7 @@
 namespace screwik {
 
 // Registers kdl-nr-jl and kdl-lma.
-void register_kdl_backends(BackendRegistry& registry);
+void register_kdl_backends(BackendRegistry& registry = BackendRegistry::global());
 
 // kdl-nr-jl's and kdl-lma's options.
 struct KdlOptions {

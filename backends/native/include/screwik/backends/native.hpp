@@ -18,8 +18,9 @@
 
 namespace screwik {
 
-// Registers nr, ccd, iccd, niccd and lm.
-void register_native_backends(BackendRegistry& registry);
+// Registers nr, ccd, iccd, niccd and lm (idempotent). A consumer of screwik::native alone calls
+// it once, before make_backend("lm") or make_solver("lm+niccd") (screwik/registry.hpp).
+void register_native_backends(BackendRegistry& registry = BackendRegistry::global());
 
 // lm's options.
 struct LevenbergMarquardtOptions {

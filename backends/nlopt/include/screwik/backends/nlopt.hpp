@@ -47,7 +47,7 @@
 namespace screwik {
 
 // Registers nlopt-lbfgs, nlopt-slsqp and nlopt-tnewton.
-void register_nlopt_backends(BackendRegistry& registry);
+void register_nlopt_backends(BackendRegistry& registry = BackendRegistry::global());
 
 // nlopt-lbfgs', nlopt-slsqp's and nlopt-tnewton's options.
 struct NloptOptions {
