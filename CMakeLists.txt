@@ -18,6 +18,7 @@ option(SCREWIK_BUILD_TESTS "Build the tests" ON)
 option(SCREWIK_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 
 include(GNUInstallDirs)
+include(cmake/ScrewikComponent.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -32,13 +33,15 @@ if(SCREWIK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The installed package: one export file per component (cmake/ScrewikComponent.cmake), loaded by
+# screwikConfig.cmake only when requested.
+screwik_component_table(SCREWIK_COMPONENT_TABLE)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/screwikConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/screwikConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/screwik)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/screwikConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
-install(EXPORT screwikTargets NAMESPACE screwik:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/screwik)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/screwikConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/screwikConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/screwik)

@@ -1,20 +1,18 @@
 # One folder per backend; each depends on core and on one optimisation library, and exports its
 # own target (screwik::native, screwik::ceres, screwik::nlopt, screwik::kdl) with an explicit
-# registration function. screwik::backends links every one that was built and registers them all.
+# registration function, and is a component of the installed package of the same name.
+# screwik::backends (component "backends") links every one that was built and registers them all.
 set(built native)
-# models/ exports its own link dependencies (nlohmann_json, urdfdom) for static consumers.
-set(package_dependencies ${SCREWIK_MODELS_PACKAGE_DEPENDENCIES})
 add_subdirectory(native)
 
 # screwik_optional_backend(FOLDER PACKAGE OPTION): builds backends/FOLDER when OPTION is on and
-# find_package(PACKAGE) succeeds, and records it for screwik::backends and the package config.
+# find_package(PACKAGE) succeeds, and records it for screwik::backends.
 macro(screwik_optional_backend folder package option)
   if(${option})
     find_package(${package} QUIET)
     if(${package}_FOUND)
       add_subdirectory(${folder})
       list(APPEND built ${folder})
-      list(APPEND package_dependencies ${package})
     else()
       message(WARNING "${package} not found: the ${folder} backend is not built "
                       "(${option}=OFF to silence)")
@@ -35,9 +33,7 @@ foreach(backend IN LISTS built)
   target_link_libraries(screwik_backends PUBLIC screwik::${backend})
   target_compile_definitions(screwik_backends PRIVATE SCREWIK_HAVE_${upper}=1)
 endforeach()
-install(TARGETS screwik_backends EXPORT screwikTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+screwik_install_component(backends TARGETS screwik_backends REQUIRES ${built})
 install(DIRECTORY builtin/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 set(SCREWIK_BUILT_BACKENDS ${built} PARENT_SCOPE)
-set(SCREWIK_PACKAGE_DEPENDENCIES ${package_dependencies} PARENT_SCOPE)

@@ -20,6 +20,5 @@ target_link_libraries(screwik_core PUBLIC Eigen3::Eigen)
 target_compile_features(screwik_core PUBLIC cxx_std_20)
 target_compile_options(screwik_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
-install(TARGETS screwik_core EXPORT screwikTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+screwik_install_component(core TARGETS screwik_core PACKAGES "Eigen3 3.4 NO_MODULE")
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -13,13 +13,13 @@ configure_file(src/builtin_robots.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_rob
 # throw a ModelError saying how to get them (src/urdf_unsupported.cpp).
 set(urdf_built OFF)
 set(urdf_source src/urdf_unsupported.cpp)
-set(package_dependencies nlohmann_json)
+set(link_only_packages "nlohmann_json 3")
 if(SCREWIK_WITH_URDF)
   find_package(urdfdom QUIET)
   if(TARGET urdfdom::urdfdom_model)
     set(urdf_built ON)
     set(urdf_source src/urdf.cpp)
-    list(APPEND package_dependencies urdfdom)
+    list(APPEND link_only_packages urdfdom)
   else()
     message(WARNING "urdfdom not found: URDF loading is not built (SCREWIK_WITH_URDF=OFF to silence)")
   endif()
@@ -37,17 +37,15 @@ target_include_directories(screwik_models
 target_link_libraries(screwik_models PUBLIC screwik::core PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(screwik_models PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 if(urdf_built)
-  # PRIVATE: no urdfdom header is public. A static screwik_models still carries the link
-  # dependency into the installed package, hence SCREWIK_MODELS_PACKAGE_DEPENDENCIES below.
+  # PRIVATE: no urdfdom header is public. A static screwik_models still hands the link
+  # dependency on to its consumers, hence LINK_ONLY_PACKAGES below.
   target_link_libraries(screwik_models PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
 endif()
 
-install(TARGETS screwik_models EXPORT screwikTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+screwik_install_component(models TARGETS screwik_models REQUIRES core
+  LINK_ONLY_PACKAGES ${link_only_packages})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY urdf/ DESTINATION ${CMAKE_INSTALL_DATADIR}/screwik/urdf FILES_MATCHING PATTERN "*.urdf")
 
-# For the tests (tests/models) and for the installed package's find_dependency list: the private
-# link dependencies of the static library that a consumer must find too.
+# For the tests (tests/models).
 set(SCREWIK_URDF_BUILT ${urdf_built} PARENT_SCOPE)
-set(SCREWIK_MODELS_PACKAGE_DEPENDENCIES ${package_dependencies} PARENT_SCOPE)

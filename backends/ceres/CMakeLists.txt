@@ -7,6 +7,5 @@ target_include_directories(screwik_ceres PUBLIC
 target_link_libraries(screwik_ceres PUBLIC screwik::core PRIVATE Ceres::ceres)
 target_compile_options(screwik_ceres PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
-install(TARGETS screwik_ceres EXPORT screwikTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+screwik_install_component(ceres TARGETS screwik_ceres REQUIRES core LINK_ONLY_PACKAGES Ceres)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -9,6 +9,5 @@ target_include_directories(screwik_kdl
 target_link_libraries(screwik_kdl PUBLIC screwik::core PRIVATE ${orocos_kdl_LIBRARIES})
 target_compile_options(screwik_kdl PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
-install(TARGETS screwik_kdl EXPORT screwikTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+screwik_install_component(kdl TARGETS screwik_kdl REQUIRES core LINK_ONLY_PACKAGES orocos_kdl)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

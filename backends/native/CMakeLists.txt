@@ -21,8 +21,6 @@ target_include_directories(screwik_native
 target_link_libraries(screwik_native PUBLIC screwik::core)
 target_compile_options(screwik_native PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
-install(TARGETS screwik_native EXPORT screwikTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # The library's name before it held lm as well: kept for one release.
@@ -30,4 +28,6 @@ add_library(screwik_niccd INTERFACE)
 add_library(screwik::niccd ALIAS screwik_niccd)
 set_target_properties(screwik_niccd PROPERTIES EXPORT_NAME niccd)
 target_link_libraries(screwik_niccd INTERFACE screwik::native)
-install(TARGETS screwik_niccd EXPORT screwikTargets)
+
+# The installed component "native": both targets, nothing beyond the core.
+screwik_install_component(native TARGETS screwik_native screwik_niccd REQUIRES core)

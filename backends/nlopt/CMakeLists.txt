@@ -7,6 +7,5 @@ target_include_directories(screwik_nlopt PUBLIC
 target_link_libraries(screwik_nlopt PUBLIC screwik::core PRIVATE NLopt::nlopt)
 target_compile_options(screwik_nlopt PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
-install(TARGETS screwik_nlopt EXPORT screwikTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+screwik_install_component(nlopt TARGETS screwik_nlopt REQUIRES core LINK_ONLY_PACKAGES NLopt)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

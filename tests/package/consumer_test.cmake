@@ -1,6 +1,12 @@
-# Run as `cmake -P`: install BUILD_DIR into a fresh prefix, build the consumer against it, run it,
-# and check that it lists every backend of every library in EXPECTED_LIBRARIES.
-foreach(var BUILD_DIR CONSUMER_SOURCE WORK_DIR GENERATOR BUILD_TYPE CXX_COMPILER EXPECTED_LIBRARIES)
+# Run as `cmake -P`: install BUILD_DIR into a fresh prefix, then build against it and run
+#  - consumer/ (find_package(screwik) with every component): it must list every backend of every
+#    library in EXPECTED_LIBRARIES and solve;
+#  - native_consumer/ (COMPONENTS native only), configured with Ceres, NLopt, KDL and urdfdom
+#    made unfindable: it must make lm and lm+niccd by name and solve, run from its own install.
+# With LIBRARY_SOURCE (and LIBRARY_OPTIONS), BUILD_DIR is first configured from that source and
+# built, e.g. as shared libraries; the installed libraries' RPATH is then checked too.
+foreach(var BUILD_DIR CONSUMER_SOURCE NATIVE_CONSUMER_SOURCE WORK_DIR GENERATOR BUILD_TYPE
+            CXX_COMPILER EXPECTED_LIBRARIES)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "consumer_test.cmake needs -D${var}=...")
   endif()
@@ -20,41 +26,68 @@ function(run step)
   set(output "${out}" PARENT_SCOPE)
 endfunction()
 
+function(expect_line text)
+  string(FIND "${output}" "${text}\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "expected the line '${text}' in the output:\n${output}")
+  endif()
+endfunction()
+
 file(REMOVE_RECURSE ${WORK_DIR})
+if(DEFINED LIBRARY_SOURCE)
+  run("library configure" ${CMAKE_COMMAND} -S ${LIBRARY_SOURCE} -B ${BUILD_DIR} -G ${GENERATOR}
+      -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${LIBRARY_OPTIONS})
+  run("library build" ${CMAKE_COMMAND} --build ${BUILD_DIR})
+endif()
 set(prefix ${WORK_DIR}/prefix)
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-run("consumer configure" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/build
-    -G ${GENERATOR} -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
-    -DCMAKE_PREFIX_PATH=${prefix})
-run("consumer build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
-run("native consumer run" ${WORK_DIR}/build/screwik_native_consumer)
-string(FIND "${output}" "native solve: converged" at)
-if(at EQUAL -1)
-  message(FATAL_ERROR "the native-only consumer's solve did not converge:\n${output}")
-endif()
-run("consumer run" ${WORK_DIR}/build/screwik_consumer)
-message(STATUS "consumer output:\n${output}")
+set(consumer_options -G ${GENERATOR} -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
+    -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${prefix})
+# The installed programs must find the libraries by RPATH alone.
+set(run_env ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH)
 
+# The native solvers alone, on a machine without the other backends' libraries.
+set(native_build ${WORK_DIR}/native_build)
+run("native-only consumer configure" ${CMAKE_COMMAND} -S ${NATIVE_CONSUMER_SOURCE}
+    -B ${native_build} ${consumer_options} -DCMAKE_INSTALL_PREFIX=${WORK_DIR}/consumer_prefix
+    -DCMAKE_DISABLE_FIND_PACKAGE_Ceres=ON -DCMAKE_DISABLE_FIND_PACKAGE_NLopt=ON
+    -DCMAKE_DISABLE_FIND_PACKAGE_orocos_kdl=ON -DCMAKE_DISABLE_FIND_PACKAGE_urdfdom=ON)
+run("native-only consumer build" ${CMAKE_COMMAND} --build ${native_build})
+run("native-only consumer install" ${CMAKE_COMMAND} --install ${native_build})
+run("native-only consumer run" ${run_env} ${WORK_DIR}/consumer_prefix/bin/screwik_lm_consumer)
+message(STATUS "native-only consumer output:\n${output}")
+expect_line("lm: converged")
+expect_line("lm+niccd: converged")
+
+# Every component.
+run("consumer configure" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/build
+    ${consumer_options})
+run("consumer build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run("native consumer run" ${run_env} ${WORK_DIR}/build/screwik_native_consumer)
+expect_line("native solve: converged")
+run("consumer run" ${run_env} ${WORK_DIR}/build/screwik_consumer)
+message(STATUS "consumer output:\n${output}")
 string(REPLACE ";" "," expected_text "${EXPECTED_LIBRARIES}")
-foreach(line "config backend libraries: ${expected_text}" "built backend libraries: ${expected_text}")
-  string(FIND "${output}" "${line}\n" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "expected the line '${line}' in the consumer's output")
-  endif()
-endforeach()
+expect_line("config backend libraries: ${expected_text}")
+expect_line("built backend libraries: ${expected_text}")
 foreach(library IN LISTS EXPECTED_LIBRARIES)
   if(NOT DEFINED backends_of_${library})
     message(FATAL_ERROR "consumer_test.cmake does not know the backends of library '${library}'")
   endif()
   foreach(backend IN LISTS backends_of_${library})
-    string(FIND "${output}" "backend: ${backend}\n" at)
-    if(at EQUAL -1)
-      message(FATAL_ERROR "the installed package does not register backend '${backend}' "
-                          "(library ${library})")
-    endif()
+    expect_line("backend: ${backend}")
   endforeach()
 endforeach()
-string(FIND "${output}" "solve: converged" at)
-if(at EQUAL -1)
-  message(FATAL_ERROR "the consumer's UR5 solve did not converge")
-endif()
+expect_line("solve: converged")
+
+# Shared libraries: each installed one that needs another finds it beside itself ($ORIGIN), so a
+# consumer linked with only some of them (or with --as-needed) still loads.
+file(GLOB shared_libraries ${prefix}/lib*/libscrewik_*.so)
+foreach(library IN LISTS shared_libraries)
+  run("readelf ${library}" readelf -d ${library})
+  string(FIND "${output}" "libscrewik_core.so" needs_core)
+  string(FIND "${output}" "[$ORIGIN]" has_origin)
+  if(NOT needs_core EQUAL -1 AND has_origin EQUAL -1)
+    message(FATAL_ERROR "${library} needs libscrewik_core.so but has no RUNPATH $ORIGIN:\n${output}")
+  endif()
+endforeach()
