@@ -52,6 +52,12 @@ Objective::Objective(const Robot& robot, const Eigen::Matrix4d& target, double l
 Objective::Objective(const Robot& robot, const Eigen::Matrix4d& target)
     : Objective(robot, target, robot.default_lambda()) {}
 
+Objective::Objective(const Robot& robot, const Eigen::Isometry3d& target, double lambda)
+    : Objective(robot, target.matrix(), lambda) {}
+
+Objective::Objective(const Robot& robot, const Eigen::Isometry3d& target)
+    : Objective(robot, target.matrix()) {}
+
 Objective::Objective(const Robot& robot, const Eigen::Matrix4d& target, double lambda, int)
     : robot_(&robot), target_(target), lambda_(lambda) {}
 

@@ -31,6 +31,10 @@ static_assert(!std::is_constructible_v<Objective, Robot, const Eigen::Matrix4d&>
 static_assert(!std::is_constructible_v<Objective, Robot&&, const Eigen::Matrix4d&, double>);
 static_assert(std::is_constructible_v<Objective, const Robot&, const Eigen::Matrix4d&>);
 static_assert(std::is_constructible_v<Objective, Robot&, const Eigen::Matrix4d&, double>);
+static_assert(!std::is_constructible_v<Objective, Robot, const Eigen::Isometry3d&>);
+static_assert(!std::is_constructible_v<Objective, Robot&&, const Eigen::Isometry3d&, double>);
+static_assert(std::is_constructible_v<Objective, const Robot&, const Eigen::Isometry3d&>);
+static_assert(std::is_constructible_v<Objective, Robot&, const Eigen::Isometry3d&, double>);
 // ‖analytic − finite difference‖ ≤ kTolerance · max(1, ‖analytic‖) (issue 2).
 constexpr double kTolerance = 1e-6;
 
@@ -204,6 +208,29 @@ TEST(Objective, RejectsTargetsOutsideSe3AndNonPositiveLambda) {
   EXPECT_EQ(objective.lambda(), robot.default_lambda());
   EXPECT_EQ(objective.with_lambda(0.5).lambda(), 0.5);
   EXPECT_EQ(objective.with_lambda(0.5).target(), objective.target());
+}
+
+// A target given as an Eigen::Isometry3d is the same objective as its 4×4 matrix: same target,
+// same λ (default or given), same value and gradient; a non-SE(3) one is refused alike.
+TEST(Objective, IsometryTargetGivesTheSameObjectiveAsItsMatrix) {
+  std::mt19937_64 rng(47);
+  const Robot robot = builtin_robot("ur5");
+  Workspace ws(robot);
+  const Eigen::Matrix4d matrix = test::random_target(robot, rng, 0);
+  const Eigen::Isometry3d isometry(matrix);
+  const Objective from_matrix(robot, matrix);
+  const Objective from_isometry(robot, isometry);
+  EXPECT_EQ(from_isometry.target(), from_matrix.target());
+  EXPECT_EQ(from_isometry.lambda(), from_matrix.lambda());
+  EXPECT_EQ(Objective(robot, isometry, 0.37).lambda(), 0.37);
+  const Eigen::VectorXd q = test::random_configuration(robot, rng);
+  Eigen::VectorXd g_matrix(robot.dof()), g_isometry(robot.dof());
+  EXPECT_EQ(from_isometry.value_and_gradient(q, ws, g_isometry),
+            from_matrix.value_and_gradient(q, ws, g_matrix));
+  EXPECT_EQ(g_isometry, g_matrix);
+  Eigen::Isometry3d stretched = Eigen::Isometry3d::Identity();
+  stretched.linear() *= 1.001;
+  EXPECT_THROW(Objective(robot, stretched), InputError);
 }
 
 // Eq. 75's λ scales as 1/k² when lengths scale by k, so f (and the rotational part of the

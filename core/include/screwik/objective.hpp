@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "screwik/pose_error.hpp"
 #include "screwik/robot.hpp"
@@ -25,9 +26,15 @@ class Objective {
   Objective(const Robot& robot, const Eigen::Matrix4d& target, double lambda);
   // λ = robot.default_lambda() (eq. 75).
   Objective(const Robot& robot, const Eigen::Matrix4d& target);
+  // The same with the target as an isometry (target.matrix(), checked alike), as planners hold
+  // poses.
+  Objective(const Robot& robot, const Eigen::Isometry3d& target, double lambda);
+  Objective(const Robot& robot, const Eigen::Isometry3d& target);
   // An Objective refers to its robot: it cannot be built from a temporary one.
   Objective(const Robot&& robot, const Eigen::Matrix4d& target, double lambda) = delete;
   Objective(const Robot&& robot, const Eigen::Matrix4d& target) = delete;
+  Objective(const Robot&& robot, const Eigen::Isometry3d& target, double lambda) = delete;
+  Objective(const Robot&& robot, const Eigen::Isometry3d& target) = delete;
 
   const Robot& robot() const { return *robot_; }
   const Eigen::Matrix4d& target() const { return target_; }
