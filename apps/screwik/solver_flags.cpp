@@ -9,18 +9,6 @@
 namespace screwik::cli {
 namespace {
 
-// The backend names of a chain "a+b+c" (make_solver rejects an empty one).
-std::vector<std::string> chain_backends(const std::string& chain) {
-  std::vector<std::string> names;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t plus = chain.find('+', begin);
-    names.push_back(chain.substr(begin, plus == std::string::npos ? plus : plus - begin));
-    if (plus == std::string::npos) return names;
-    begin = plus + 1;
-  }
-}
-
 // A finite number > 0 (strictly) or ≥ 0. CLI11's PositiveNumber and NonNegativeNumber let NaN
 // through, since every comparison with NaN is false.
 CLI::Validator finite_number(bool zero_allowed) {
@@ -112,7 +100,7 @@ Solver make_checked_solver(const std::string& chain, const Robot& robot,
 std::vector<BackendSettings> settings_per_chain(const BackendSettings& settings,
                                                 const std::vector<std::string>& chains) {
   std::vector<std::vector<std::string>> backends;
-  for (const std::string& chain : chains) backends.push_back(chain_backends(chain));
+  for (const std::string& chain : chains) backends.push_back(chain_names(chain));
   std::vector<BackendSettings> per_chain(chains.size());
   for (const auto& [key, value] : settings) {
     const std::size_t dot = key.find('.');

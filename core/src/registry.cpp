@@ -69,8 +69,6 @@ std::unique_ptr<Backend> make_backend(const std::string& name, const BackendOpti
   return BackendRegistry::global().make(name, options);
 }
 
-namespace {
-
 std::vector<std::string> chain_names(const std::string& chain) {
   std::vector<std::string> names;
   std::size_t start = 0;
@@ -84,8 +82,6 @@ std::vector<std::string> chain_names(const std::string& chain) {
     start = plus + 1;
   }
 }
-
-}  // namespace
 
 Solver make_solver(const std::string& chain, const BackendSettings& settings) {
   const std::vector<std::string> names = chain_names(chain);

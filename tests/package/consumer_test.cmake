@@ -63,8 +63,6 @@ expect_line("lm+niccd: converged")
 run("consumer configure" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/build
     ${consumer_options})
 run("consumer build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
-run("native consumer run" ${run_env} ${WORK_DIR}/build/screwik_native_consumer)
-expect_line("native solve: converged")
 run("consumer run" ${run_env} ${WORK_DIR}/build/screwik_consumer)
 message(STATUS "consumer output:\n${output}")
 string(REPLACE ";" "," expected_text "${EXPECTED_LIBRARIES}")

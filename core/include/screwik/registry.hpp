@@ -60,6 +60,9 @@ class BackendRegistry {
 // settings (checked now). Throws InputError as BackendRegistry::make does.
 std::unique_ptr<Backend> make_backend(const std::string& name, const BackendOptions& options = {});
 
+// The backend names of a chain written "a+b+c". Throws InputError for an empty name.
+std::vector<std::string> chain_names(const std::string& chain);
+
 // A Solver from a chain written "a+b+c" (a single name is a chain of one) of backends of
 // BackendRegistry::global(), each made with the settings meant for it: an unscoped key
 // ("stall_iterations") goes to every backend of the chain, each of which must know it; a scoped

@@ -9,8 +9,3 @@ target_link_libraries(screwik_consumer PRIVATE screwik::core screwik::models scr
 # The backend libraries the installed package says it has, to print beside what it registers.
 string(REPLACE ";" "," config_backends "${SCREWIK_BACKENDS}")
 target_compile_definitions(screwik_consumer PRIVATE SCREWIK_CONFIG_BACKENDS="${config_backends}")
-
-# The native solvers alone, through the target's name of the previous release (screwik::niccd,
-# kept for one release), made with typed options.
-add_executable(screwik_native_consumer native_main.cpp)
-target_link_libraries(screwik_native_consumer PRIVATE screwik::core screwik::niccd)

@@ -5,6 +5,10 @@ cmake_minimum_required(VERSION 3.20)
 project(screwik_native_consumer LANGUAGES CXX)
 
 find_package(screwik CONFIG REQUIRED COMPONENTS native)
+# The native library's name of the previous release, kept for one release.
+if(NOT TARGET screwik::niccd)
+  message(FATAL_ERROR "find_package(screwik COMPONENTS native) did not define screwik::niccd")
+endif()
 foreach(target screwik::models screwik::ceres screwik::nlopt screwik::kdl screwik::backends)
   if(TARGET ${target})
     message(FATAL_ERROR "find_package(screwik COMPONENTS native) defined ${target}")
