@@ -12,6 +12,9 @@ namespace screwik {
 namespace {
 
 constexpr double kUnitTolerance = 1e-9;
+// Lengths are squared (PErr, λ of eq. 75) and summed over the chain: below 1e150 they cannot
+// overflow a double there.
+constexpr double kLengthHeadroom = 1e8;
 
 bool all_finite(const Eigen::Vector3d& x) { return x.allFinite(); }
 
@@ -96,6 +99,10 @@ Robot::Robot(std::string name, std::vector<Joint> joints, const Eigen::Matrix4d&
       length_unit_(std::move(length_unit)) {
   const std::string model = "robot '" + name_ + "': ";
   if (!home_.allFinite()) throw ModelError(model + "home pose M contains NaN or infinity");
+  if (!std::isfinite(home_.topRightCorner<3, 1>().squaredNorm() * kLengthHeadroom)) {
+    throw ModelError(model +
+                     "home pose M: the position is too far out (|p| must stay below 1e150)");
+  }
   const Eigen::Matrix3d Rm = home_.block<3, 3>(0, 0);
   const double ortho = orthonormality_error(Rm);
   if (ortho > 1e-9 || Rm.determinant() <= 0.0) {
@@ -113,6 +120,11 @@ Robot::Robot(std::string name, std::vector<Joint> joints, const Eigen::Matrix4d&
     const std::string where = model + joint_label(j, i) + ": ";
     if (!all_finite(j.omega)) throw ModelError(where + "omega contains NaN or infinity");
     if (!all_finite(j.v)) throw ModelError(where + "v contains NaN or infinity");
+    if (!std::isfinite(j.v.squaredNorm() * kLengthHeadroom) ||
+        (j.has_limits &&
+         !std::isfinite((j.lower * j.lower + j.upper * j.upper) * kLengthHeadroom))) {
+      throw ModelError(where + "v or limits too large (lengths must stay below 1e150)");
+    }
     if (std::isnan(j.lower) || std::isnan(j.upper)) throw ModelError(where + "limits are NaN");
     if (j.has_limits && (std::isinf(j.lower) || std::isinf(j.upper))) {
       std::ostringstream out;

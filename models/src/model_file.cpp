@@ -63,11 +63,20 @@ class LocatingParser {
   }
   bool start_object(std::size_t n) {
     value();
-    path_.push_back({false, 0, ""});
+    path_.push_back({false, 0, "", {}});
     return dom_.start_object(n);
   }
+  // A key given twice in one object stops the parse: nlohmann would keep the last value silently.
   bool key(json::string_t& k) {
-    path_.back().key = k;
+    Level& level = path_.back();
+    if (std::find(level.keys.begin(), level.keys.end(), k) != level.keys.end()) {
+      level.key = k;
+      where_ = describe_path();
+      duplicate_ = true;
+      return false;
+    }
+    level.keys.push_back(k);
+    level.key = k;
     return dom_.key(k);
   }
   bool end_object() {
@@ -76,7 +85,7 @@ class LocatingParser {
   }
   bool start_array(std::size_t n) {
     value();
-    path_.push_back({true, 0, ""});
+    path_.push_back({true, 0, "", {}});
     return dom_.start_array(n);
   }
   bool end_array() {
@@ -89,6 +98,8 @@ class LocatingParser {
     return dom_.parse_error(position, token, e);
   }
 
+  // Whether the parse stopped at a key given twice in one object (where() and field() name it).
+  bool duplicate() const { return duplicate_; }
   // "joint 3" for a value inside the third joint, "" at the top level.
   const std::string& where() const { return where_.first; }
   // The field within it, as a JSON path: "omega[1]", "home[0][3]", or "".
@@ -97,8 +108,9 @@ class LocatingParser {
  private:
   struct Level {
     bool array;
-    std::size_t values;  // values started so far in this array
-    std::string key;     // the key last read in this object
+    std::size_t values;             // values started so far in this array
+    std::string key;                // the key last read in this object
+    std::vector<std::string> keys;  // every key read in this object
   };
 
   void value() {
@@ -128,6 +140,7 @@ class LocatingParser {
   nlohmann::detail::json_sax_dom_parser<json> dom_;
   std::vector<Level> path_;
   std::pair<std::string, std::string> where_;
+  bool duplicate_ = false;
 };
 
 class Reader {
@@ -233,7 +246,9 @@ Robot robot_from_json_text(std::string_view text, const std::string& source) {
   json doc;
   LocatingParser parser(doc);
   try {
-    json::sax_parse(text.begin(), text.end(), &parser);
+    if (!json::sax_parse(text.begin(), text.end(), &parser) && parser.duplicate()) {
+      reader.fail(parser.where(), "'" + parser.field() + "' is given twice");
+    }
   } catch (const json::exception& e) {
     // Error 406 is a number too large for a double (it would be ±inf): name its field. A syntax
     // error may lie after the field last read, so it gets the joint and nlohmann's line/column.
@@ -267,6 +282,7 @@ Robot robot_from_json_text(std::string_view text, const std::string& source) {
     }
     for (int c = 0; c < 4; ++c) home(r, c) = reader.number(home_json[r][c], "home", "entry");
   }
+  if (joints.empty()) reader.fail("", "'joints' is empty: a robot has at least one joint");
   try {
     return Robot(name, std::move(joints), home, unit);
   } catch (const ModelError& e) {

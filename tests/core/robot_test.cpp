@@ -254,6 +254,17 @@ TEST(Robot, WithinLimitsChecksSizeFinitenessAndEveryBound) {
   EXPECT_FALSE(robot.within_limits(Eigen::Vector2d(0.0, 0.0)));
 }
 
+// A length whose square overflows would leave λ (eq. 75) at 0, an error far from its cause.
+TEST(Robot, LengthsTooLargeToSquareAreErrorsNamingTheJoint) {
+  std::vector<Joint> joints = valid_joints();
+  joints[1].v = Eigen::Vector3d(1e300, 0, 0);  // ω = y, so ω·v = 0: only the size is wrong
+  expect_message_names(model_error([&] { return make_robot(joints); }), {"theta2", "too large"});
+  Eigen::Matrix4d far = valid_home();
+  far(0, 3) = 1e308;
+  expect_message_names(model_error([&] { return make_robot(valid_joints(), far); }),
+                       {"home pose M", "too far"});
+}
+
 // Two robots with the same joint count are told apart by content; the name does not count.
 TEST(Robot, FingerprintDependsOnTheChainNotOnItsName) {
   const Robot robot = make_robot(valid_joints());

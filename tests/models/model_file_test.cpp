@@ -255,6 +255,23 @@ TEST(ModelFileErrors, UnknownRobotNameListsTheBuiltinRobots) {
   }
 }
 
+// nlohmann keeps the last of two equal keys: {"joints": [...], "joints": []} would become a
+// 0-joint robot. Both a key given twice and an empty chain are errors naming the field.
+TEST(ModelFileErrors, DuplicateKeysAndEmptyChainsAreErrors) {
+  const std::string home = R"("home": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]])";
+  const std::string joint = R"({"name": "j1", "type": "revolute", "omega": [0,0,1], "v": [0,0,0]})";
+  EXPECT_THAT(model_error_of_text("{\"name\": \"t\", \"joints\": [" + joint +
+                                  "], \"joints\": [], " + home + "}"),
+              AllOf(HasSubstr("bad.json"), HasSubstr("'joints' is given twice")));
+  EXPECT_THAT(model_error_of_text(
+                  "{\"name\": \"t\", \"joints\": [{\"name\": \"j1\", \"type\": \"revolute\", "
+                  "\"omega\": [0,0,1], \"omega\": [1,0,0], \"v\": [0,0,0]}], " +
+                  home + "}"),
+              AllOf(HasSubstr("joint 1"), HasSubstr("'omega' is given twice")));
+  EXPECT_THAT(model_error_of_text("{\"name\": \"t\", \"joints\": [], " + home + "}"),
+              AllOf(HasSubstr("bad.json"), HasSubstr("'joints' is empty")));
+}
+
 TEST(ModelFileErrors, MissingFileIsNamed) {
   EXPECT_THAT(model_error_of([] { load_robot("no/such/robot.json"); }),
               HasSubstr("cannot open model file 'no/such/robot.json'"));
