@@ -23,6 +23,15 @@ int run_fk(const FkOptions& options) {
   const Robot robot = options.robot.load();
   const Eigen::VectorXd q = parse_joint_values(options.q, robot, "--q");
   const Eigen::Matrix4d pose = forward_kinematics(robot, q);
+  // FK is defined outside the limits too, but a solver would never return such a q: say so.
+  for (int i = 0; i < robot.dof(); ++i) {
+    const Joint& joint = robot.joint(i);
+    if (joint.has_limits && (q[i] < joint.lower || q[i] > joint.upper)) {
+      std::fprintf(stderr,
+                   "screwik: warning: joint %d ('%s') = %g is outside its limits [%g, %g]\n", i + 1,
+                   joint.name.c_str(), q[i], joint.lower, joint.upper);
+    }
+  }
   if (options.json) {
     std::cout << nlohmann::ordered_json{{"pose", pose_to_json(pose)}}.dump() << '\n';
     return 0;

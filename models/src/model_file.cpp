@@ -335,6 +335,23 @@ Robot builtin_robot(const std::string& name) {
   throw ModelError(message);
 }
 
+namespace {
+
+// Whether the file starts (after white space and a UTF-8 byte-order mark) with '<': an XML file,
+// so a URDF whatever its name (".xml" is common). False for a file that cannot be opened.
+bool looks_like_xml(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char c = 0;
+  while (in.get(c)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (std::isspace(byte) || byte == 0xEF || byte == 0xBB || byte == 0xBF) continue;
+    return c == '<';
+  }
+  return false;
+}
+
+}  // namespace
+
 Robot load_robot(const std::string& name_or_path, const std::string& base_link,
                  const std::string& tip_link) {
   if (has_extension(name_or_path, ".urdf")) return load_urdf(name_or_path, base_link, tip_link);
@@ -342,15 +359,18 @@ Robot load_robot(const std::string& name_or_path, const std::string& base_link,
     throw ModelError("'" + name_or_path + "' is a xacro file: expand it first (xacro " +
                      name_or_path + " > robot.urdf) and give the .urdf file");
   }
+  const bool looks_like_file =
+      name_or_path.find('/') != std::string::npos || name_or_path.find('.') != std::string::npos;
+  if (looks_like_file && looks_like_xml(name_or_path)) {
+    return load_urdf(name_or_path, base_link, tip_link);
+  }
   if (!base_link.empty() || !tip_link.empty()) {
     throw ModelError("a base or tip link was given for '" + name_or_path +
-                     "', but base and tip links apply to .urdf files only");
+                     "', but base and tip links apply to URDF files only");
   }
   for (const BuiltinRobot& b : builtin_robots()) {
     if (name_or_path == b.name) return builtin_robot(name_or_path);
   }
-  const bool looks_like_file =
-      name_or_path.find('/') != std::string::npos || name_or_path.find('.') != std::string::npos;
   if (looks_like_file) return load_robot_file(name_or_path);
   return builtin_robot(name_or_path);
 }

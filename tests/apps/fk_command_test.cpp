@@ -48,6 +48,17 @@ TEST(FkCommand, JsonPoseMatchesForwardKinematicsOfEveryBuiltinRobot) {
   }
 }
 
+// FK is defined everywhere, but a q outside the limits is worth a warning on stderr (exit 0).
+TEST(FkCommand, WarnsWhenAJointIsOutsideItsLimits) {
+  const ProcessResult outside = run_screwik({"fk", "--robot", "3p", "--q", "0 250 0"});
+  EXPECT_EQ(outside.exit_code, 0) << outside.err;
+  EXPECT_NE(outside.err.find("joint 2 ('d2')"), std::string::npos) << outside.err;
+  EXPECT_NE(outside.err.find("outside its limits"), std::string::npos) << outside.err;
+  const ProcessResult inside = run_screwik({"fk", "--robot", "3p", "--q", "0 150 0"});
+  EXPECT_EQ(inside.exit_code, 0);
+  EXPECT_EQ(inside.err.find("warning"), std::string::npos) << inside.err;
+}
+
 TEST(FkCommand, TextPoseIsFourRowsOfTheSamePose) {
   const Robot robot = builtin_robot("wam7r");
   const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(robot.dof(), -1.0, 1.2);

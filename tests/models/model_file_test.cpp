@@ -279,9 +279,9 @@ TEST(ModelFileErrors, MissingFileIsNamed) {
 
 TEST(ModelFileErrors, BaseOrTipLinkForANonUrdfModelIsAnError) {
   EXPECT_THAT(model_error_of([] { load_robot("ur5", "base_link", "tool0"); }),
-              HasSubstr("apply to .urdf files only"));
+              HasSubstr("apply to URDF files only"));
   EXPECT_THAT(model_error_of([] { load_robot(kRobotsDir + "/ur5.json", "", "tool0"); }),
-              HasSubstr("apply to .urdf files only"));
+              HasSubstr("apply to URDF files only"));
 }
 
 TEST(ModelFileErrors, XacroFileAsksToBeExpandedFirst) {

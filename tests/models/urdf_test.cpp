@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <random>
 #include <sstream>
 #include <string>
@@ -485,6 +486,19 @@ TEST(UrdfErrors, AmbiguousDefaultTipListsTheLeaves) {
   EXPECT_THAT(urdf_error_of(xml, "", ""),
               AllOf(HasSubstr("no tip link given"), HasSubstr("b, c"), HasSubstr("name the tip")));
   EXPECT_EQ(robot_from_urdf_text(xml, "", "c", "small.urdf").dof(), 1);
+}
+
+// URDFs are often saved as .xml: load_robot recognises one by its content (XML), not its name.
+TEST(ShippedUrdf, AUrdfSavedUnderAnotherNameIsLoadedAsUrdf) {
+  const std::filesystem::path copy =
+      std::filesystem::temp_directory_path() / "screwik_urdf_test_ur5.xml";
+  std::filesystem::copy_file(urdf_path("ur5.urdf"), copy,
+                             std::filesystem::copy_options::overwrite_existing);
+  const Robot from_xml = load_robot(copy.string(), "base", "tool0");
+  const Robot from_urdf = load_urdf(urdf_path("ur5.urdf"), "base", "tool0");
+  std::filesystem::remove(copy);
+  EXPECT_EQ(from_xml.fingerprint(), from_urdf.fingerprint());
+  EXPECT_EQ(from_xml.dof(), 6);
 }
 
 TEST(UrdfErrors, MissingFileIsNamed) {
