@@ -214,6 +214,16 @@ void SettingsReader::number(const char* key, double& field) {
   field = parsed;
 }
 
+void SettingsReader::number(const char* key, std::optional<double>& field) {
+  if (settings_.find(key) == settings_.end()) {
+    take(key);
+    return;
+  }
+  double value = 0.0;
+  number(key, value);
+  field = value;
+}
+
 void SettingsReader::integer(const char* key, int& field) {
   const std::string* value = take(key);
   if (value == nullptr) return;

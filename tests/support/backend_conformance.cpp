@@ -304,11 +304,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(JointLimitsTest);
 
 }  // namespace
 
-const BackendRegistry& registry() {
-  static const bool registered = (register_builtin_backends(), true);
-  (void)registered;
-  return BackendRegistry::global();
-}
+const BackendRegistry& registry() { return BackendRegistry::global(); }
 
 void PrintTo(const BackendCase& c, std::ostream* out) { *out << c.backend; }
 void PrintTo(const BoundedCase& c, std::ostream* out) { *out << c.backend << " on " << c.robot; }

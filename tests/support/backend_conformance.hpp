@@ -23,8 +23,8 @@
 
 namespace screwik::conformance {
 
-// The global registry with the built-in backends registered (and whatever else the executable
-// registered there).
+// BackendRegistry::global(), where the executable's main registered the built-in backends
+// (support/builtin_backends_main.cpp) and anything else it registers.
 const BackendRegistry& registry();
 
 // The cases of `all` whose backend is registered (this build may lack a library).

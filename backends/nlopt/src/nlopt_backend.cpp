@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <new>
 #include <numbers>
@@ -128,11 +127,7 @@ NloptOptions read_options(const BackendInfo& info, const BackendOptions& options
                                        [](SettingsReader& s, NloptOptions& o) {
                                          s.number("ftol_rel", o.ftol_rel);
                                          s.number("xtol_rel", o.xtol_rel);
-                                         // number() stores only finite values: NaN left in place
-                                         // means the key was absent.
-                                         double scale = std::numeric_limits<double>::quiet_NaN();
-                                         s.number("objective_scale", scale);
-                                         if (!std::isnan(scale)) o.objective_scale = scale;
+                                         s.number("objective_scale", o.objective_scale);
                                        });
 }
 

@@ -68,8 +68,9 @@ class SettingsReader {
   SettingsReader(std::string backend, const BackendSettings& settings)
       : backend_(std::move(backend)), settings_(settings) {}
 
-  void number(const char* key, double& field);  // finite
-  void integer(const char* key, int& field);    // within int's range
+  void number(const char* key, double& field);                 // finite
+  void number(const char* key, std::optional<double>& field);  // finite; unset when absent
+  void integer(const char* key, int& field);                   // within int's range
   template <class E>
   void choice(const char* key, E& field, std::initializer_list<std::pair<const char*, E>> choices) {
     const std::string* value = take(key);
