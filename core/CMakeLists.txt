@@ -7,6 +7,7 @@ add_library(screwik_core
   src/product_of_exponentials.cpp
   src/objective.cpp
   src/backend.cpp
+  src/deadline.cpp
   src/registry.cpp
   src/configuration_sampler.cpp
   src/joint_configuration.cpp

@@ -7,6 +7,13 @@
 
 namespace screwik::cli {
 
+// The exit codes (main.cpp documents them all): 0 success, 1 an input the command cannot use, 2 a
+// malformed command line, 3 `solve --pose` did not reach its pose (the result says why).
+inline constexpr int kExitSuccess = 0;
+inline constexpr int kExitInputError = 1;
+inline constexpr int kExitUsageError = 2;
+inline constexpr int kExitPoseNotReached = 3;
+
 void add_fk_command(CLI::App& app, int& exit_code);
 void add_solve_command(CLI::App& app, int& exit_code);
 void add_backends_command(CLI::App& app, int& exit_code);

@@ -81,7 +81,7 @@ int run_compare(const CompareOptions& options) {
   const InitialGuess start =
       options.start == "random" ? InitialGuess::kRandom : InitialGuess::kNominal;
   const ComparisonTolerance tolerance = comparison_tolerance(
-      options.tolerance, robot, options.solver.tol_rot, options.solver.tol_pos);
+      options.tolerance, robot, options.solver.rotation_tolerance(), options.solver.tol_pos);
   SolverOptions solver_options = options.solver.options(tolerance.rot, tolerance.pos);
   solver_options.random_seed = restart_seed(options.solver.random_seed);
   const BackendSettings settings = options.solver.backend_settings();
@@ -165,7 +165,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   command
       ->add_option("--tolerance", options->tolerance,
-                   "standard (1e-5, 1e-5 m) or strict (1e-9, 1e-9 L); --tol-rot/--tol-pos override")
+                   "standard (1e-5, 1e-5 m) or strict (1e-9, 1e-9 L); --tol-rot (or "
+                   "--tol-angle)/--tol-pos override")
       ->check(CLI::IsMember({"standard", "strict"}))
       ->capture_default_str();
   command->add_option("--format", options->format, "table, markdown, csv or json")

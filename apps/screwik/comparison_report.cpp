@@ -96,6 +96,11 @@ std::vector<std::vector<std::string>> table_rows(const ComparisonReport& report)
   return rows;
 }
 
+json statistics_to_json(const TimeStatistics& t) {
+  return {
+      {"mean", t.mean}, {"median", t.median}, {"p95", t.p95}, {"p99.9", t.p999}, {"max", t.max}};
+}
+
 }  // namespace
 
 void print_table(const ComparisonReport& report, TableStyle style, std::ostream& out) {
@@ -165,11 +170,8 @@ json report_to_json(const ComparisonReport& report) {
     backends.push_back({{"name", s.name},
                         {"success_rate", s.success_rate},
                         {"successes", s.successes},
-                        {"time_us",
-                         {{"mean", s.time_us.mean},
-                          {"median", s.time_us.median},
-                          {"p95", s.time_us.p95},
-                          {"max", s.time_us.max}}},
+                        {"time_us", statistics_to_json(s.time_us)},
+                        {"cpu_time_us", statistics_to_json(s.cpu_time_us)},
                         {"mean_iterations", s.mean_iterations},
                         {"mean_restarts", s.mean_restarts},
                         {"failures", s.failures}});

@@ -1,7 +1,9 @@
 // screwik: inverse kinematics for serial robots from the command line.
 //
 // Exit codes: 0 success; 1 an input the command cannot use (robot, targets, values, backend
-// names, settings), reported as one line on stderr; 2 a malformed command line.
+// names, settings), reported as one line on stderr; 2 a malformed command line; 3 `solve --pose`
+// printed its best result but did not reach the pose (a targets file's run exits 0: each result
+// carries its status).
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -46,9 +48,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return report_error(std::string(e.what()) + " (run with --help for usage)", 2);
+    return report_error(std::string(e.what()) + " (run with --help for usage)",
+                        screwik::cli::kExitUsageError);
   } catch (const std::exception& e) {
-    return report_error(e.what(), 1);
+    return report_error(e.what(), screwik::cli::kExitInputError);
   }
   return exit_code;
 }

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "json_values.hpp"
 #include "number_list.hpp"
+#include "progress_bar.hpp"
 #include "robot_option.hpp"
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
@@ -37,9 +38,10 @@ struct SolveCommandOptions {
 json result_to_json(const SolveResult& result, bool with_trace) {
   json out = {{"q", vector_to_json(result.q)},   {"status", to_string(result.status)},
               {"iterations", result.iterations}, {"f", result.f},
-              {"err_rot", result.err_rot},       {"err_pos", result.err_pos},
-              {"time_us", result.elapsed_us},    {"backend", result.backend},
-              {"restart", result.restart},       {"message", result.message}};
+              {"err_rot", result.err_rot},       {"err_angle", result.err_angle()},
+              {"err_pos", result.err_pos},       {"time_us", result.elapsed_us},
+              {"backend", result.backend},       {"restart", result.restart},
+              {"message", result.message}};
   if (with_trace) {
     json trace = json::array();
     for (const TraceEntry& entry : result.trace) {
@@ -61,7 +63,8 @@ void print_readable(const Robot& robot, const std::string& solver, const SolveRe
               robot.name().c_str(), solver.c_str(), to_string(result.status), result.iterations,
               result.elapsed_us, result.backend.c_str(), result.restart);
   if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
-  std::printf("  Err_R = %.3g, Err_P = %.3g %s\n", result.err_rot, result.err_pos, unit.c_str());
+  std::printf("  Err_R = %.3g (an angle of %.3g rad), Err_P = %.3g %s\n", result.err_rot,
+              result.err_angle(), result.err_pos, unit.c_str());
   for (int i = 0; i < result.q.size() && i < robot.dof(); ++i) {
     const Joint& joint = robot.joint(i);
     std::printf("  %-12s %+.12f %s\n", joint.name.c_str(), result.q[i],
@@ -76,16 +79,40 @@ void print_readable(const Robot& robot, const std::string& solver, const SolveRe
   std::printf("  --q \"%s\"\n", q.c_str());
 }
 
-void write_json(const json& document, const std::string& path) {
-  if (path.empty()) {
-    std::cout << document.dump(2) << '\n';
-    return;
+// Writes {"backend": …, "results": [ … ], "robot": …} one result at a time (a line each), so that
+// a run over a million targets never holds all its results; the keys come in the order
+// nlohmann's dump gives them.
+class ResultsWriter {
+ public:
+  // To `path`, or to stdout when it is empty.
+  ResultsWriter(const std::string& path, const std::string& robot, const std::string& backend)
+      : path_(path), robot_(robot) {
+    if (!path.empty()) {
+      file_.open(path);
+      if (!file_) throw InputError("cannot write --output file '" + path + "'");
+      out_ = &file_;
+    }
+    *out_ << "{\n  \"backend\": " << json(backend).dump() << ",\n  \"results\": [";
   }
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write --output file '" + path + "'");
-  out << document.dump(2) << '\n';
-  if (!out) throw InputError("failed writing --output file '" + path + "'");
-}
+
+  void add(const json& result) {
+    *out_ << (first_ ? "\n    " : ",\n    ") << result.dump();
+    first_ = false;
+  }
+
+  void finish() {
+    *out_ << "\n  ],\n  \"robot\": " << json(robot_).dump() << "\n}\n";
+    out_->flush();
+    if (!*out_) throw InputError("failed writing --output file '" + path_ + "'");
+  }
+
+ private:
+  std::ofstream file_;
+  std::ostream* out_ = &std::cout;
+  std::string path_;
+  std::string robot_;
+  bool first_ = true;
+};
 
 int run_solve(const SolveCommandOptions& options) {
   if (options.targets.empty() == options.pose.empty()) {
@@ -107,12 +134,9 @@ int run_solve(const SolveCommandOptions& options) {
     Target target{accepted.pose, std::nullopt};
     if (!options.seed.empty()) target.seed = parse_joint_values(options.seed, robot, "--seed");
     file.targets.push_back(std::move(target));
-    if (options.orthonormalize) {
-      std::fprintf(stderr,
-                   "screwik: --orthonormalize: normalised the --pose quaternion (its norm was "
-                   "%.9g: moved by %.3g)\n",
-                   Eigen::Map<const Eigen::Vector4d>(values.data() + 3).norm(),
-                   accepted.projection_distance);
+    if (normalised_noticeably(accepted)) {
+      std::fprintf(stderr, "screwik: normalised the --pose quaternion (its norm was %.9g)\n",
+                   Eigen::Map<const Eigen::Vector4d>(values.data() + 3).norm());
     }
   } else {
     file = read_target_file(options.targets, robot, options.orthonormalize);
@@ -125,22 +149,31 @@ int run_solve(const SolveCommandOptions& options) {
   }
 
   const std::unique_ptr<Solver::Workspace> workspace = solver.make_workspace(robot);
-  json results = json::array();
   SolveResult result;
-  for (const Target& target : file.targets) {
+  const auto solve = [&](const Target& target) {
     const Objective objective(robot, target.pose);
     const Eigen::VectorXd seed = target.seed.value_or(robot.nominal_configuration());
     solver.solve(objective, seed, solver_options, *workspace, result);
-    results.push_back(result_to_json(result, options.trace));
-  }
-  const json document = {{"robot", robot.name()}, {"backend", solver.name()}, {"results", results}};
+  };
   if (!options.pose.empty()) {
+    solve(file.targets.front());
     print_readable(robot, solver.name(), result);
-    if (!options.output.empty()) write_json(document, options.output);
-  } else {
-    write_json(document, options.output);
+    if (!options.output.empty()) {
+      ResultsWriter writer(options.output, robot.name(), solver.name());
+      writer.add(result_to_json(result, options.trace));
+      writer.finish();
+    }
+    return result.converged() ? kExitSuccess : kExitPoseNotReached;
   }
-  return 0;
+  ResultsWriter writer(options.output, robot.name(), solver.name());
+  ProgressBar progress(static_cast<int>(file.targets.size()), "solve");
+  for (std::size_t k = 0; k < file.targets.size(); ++k) {
+    solve(file.targets[k]);
+    writer.add(result_to_json(result, options.trace));
+    progress.update(static_cast<int>(k + 1));
+  }
+  writer.finish();
+  return kExitSuccess;
 }
 
 }  // namespace
@@ -172,8 +205,8 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   command->footer(
       "Defaults: --tol-rot 1e-9, --tol-pos 1e-9 L (L: the robot's length scale), up to " +
       std::to_string(SolverOptions{}.max_restarts) +
-      " restarts, no time budget. Exit status 0 even when a target is not reached: "
-      "each result has its status.");
+      " restarts, no time budget. Exit status 3 when --pose is not reached; with --targets 0 "
+      "even when a target is not reached: each result has its status.");
   command->callback([options, &exit_code] { exit_code = run_solve(*options); });
 }
 

@@ -5,6 +5,7 @@
 
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
+#include "screwik/pose_error.hpp"
 
 namespace screwik::cli {
 namespace {
@@ -40,8 +41,15 @@ const CLI::Validator& unsigned_integer() {
 }
 
 void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help) {
-  command.add_option("--tol-rot", tol_rot, "bound on Err_R = ||R - R_e||_F (eq. 77)")
-      ->check(finite_number(true));
+  CLI::Option* rot =
+      command.add_option("--tol-rot", tol_rot, "bound on Err_R = ||R - R_e||_F (eq. 77)")
+          ->check(finite_number(true));
+  command
+      .add_option("--tol-angle", tol_angle,
+                  "bound on the rotation angle between R and R_e in radians, instead of --tol-rot "
+                  "(Err_R = 2 sqrt(2) sin(angle/2), about sqrt(2) x the angle)")
+      ->check(finite_number(true))
+      ->excludes(rot);
   command.add_option("--tol-pos", tol_pos, "bound on Err_P = ||P - P_e|| (eq. 77), model units")
       ->check(finite_number(true));
   command.add_option("--max-iterations", max_iterations, "iteration limit of each backend run")
@@ -66,9 +74,14 @@ void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help)
       ->capture_default_str();
 }
 
+std::optional<double> SolverFlags::rotation_tolerance() const {
+  if (tol_angle) return rotation_error_of_angle(*tol_angle);
+  return tol_rot;
+}
+
 SolverOptions SolverFlags::options(double default_rot, std::optional<double> default_pos) const {
   SolverOptions options;
-  options.tol_rot = tol_rot.value_or(default_rot);
+  options.tol_rot = rotation_tolerance().value_or(default_rot);
   options.tol_pos = tol_pos ? tol_pos : default_pos;
   options.max_iterations = max_iterations;
   options.time_budget_ms = time_budget_ms;

@@ -22,6 +22,7 @@ const CLI::Validator& unsigned_integer();
 
 struct SolverFlags {
   std::optional<double> tol_rot;
+  std::optional<double> tol_angle;  // radians; excludes tol_rot
   std::optional<double> tol_pos;
   int max_iterations = SolverOptions{}.max_iterations;
   std::optional<double> time_budget_ms;
@@ -32,7 +33,10 @@ struct SolverFlags {
   int max_restarts = SolverOptions{}.max_restarts;
   std::uint64_t random_seed = SolverOptions{}.random_seed;
 
-  // Adds --tol-rot, --tol-pos, --max-iterations, --time-budget-ms, --lambda, --set,
+  // --tol-rot as given, or --tol-angle as the Err_R of that angle, or nullopt.
+  std::optional<double> rotation_tolerance() const;
+
+  // Adds --tol-rot, --tol-angle, --tol-pos, --max-iterations, --time-budget-ms, --lambda, --set,
   // --max-restarts and --random-seed (`random_seed_help` says what else the seed drives).
   void add_to(CLI::App& command, const std::string& random_seed_help);
 

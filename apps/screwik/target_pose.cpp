@@ -17,11 +17,14 @@ AcceptedPose pose_from_position_quaternion(const std::vector<double>& values, bo
   const double norm = given.norm();
   char message[192];
   if (norm == 0.0) throw InputError("--pose: the quaternion (qw qx qy qz) is zero");
-  if (std::abs(norm - 1.0) > kRotationTolerance && !orthonormalize) {
+  if (!std::isfinite(norm)) {
+    throw InputError("--pose: the quaternion (qw qx qy qz) is not finite");
+  }
+  if (std::abs(norm - 1.0) > kQuaternionNormTolerance && !orthonormalize) {
     std::snprintf(message, sizeof message,
                   "--pose: the quaternion has norm %.9g, not 1 (to %g); pass --orthonormalize to "
                   "normalise it",
-                  norm, kRotationTolerance);
+                  norm, kQuaternionNormTolerance);
     throw InputError(message);
   }
   Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
@@ -30,7 +33,7 @@ AcceptedPose pose_from_position_quaternion(const std::vector<double>& values, bo
   // unit quaternion); how far it moved is | |q| - 1 |.
   pose.topLeftCorner<3, 3>() = given.normalized().toRotationMatrix();
   AcceptedPose accepted = accept_target_pose(pose, orthonormalize, "--pose");
-  if (orthonormalize) accepted.projection_distance = std::abs(norm - 1.0);
+  accepted.projection_distance = std::abs(norm - 1.0);
   return accepted;
 }
 

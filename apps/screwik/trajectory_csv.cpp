@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 
+#include "screwik/pose_error.hpp"
+
 namespace screwik::cli {
 
 void write_trajectory_csv(const Robot& robot, const Trajectory& trajectory, std::ostream& out) {
@@ -9,7 +11,7 @@ void write_trajectory_csv(const Robot& robot, const Trajectory& trajectory, std:
   for (const char* prefix : {"q", "dq", "ddq"}) {
     for (int j = 1; j <= robot.dof(); ++j) out << ',' << prefix << j;
   }
-  out << ",err_rot,err_pos,status,iterations,solve_us,jump\n";
+  out << ",err_rot,err_pos,status,iterations,solve_us,jump,err_angle\n";
   out.precision(17);
   for (const TrajectoryPoint& point : trajectory.points) {
     const Eigen::Matrix4d& pose = point.target.pose;
@@ -21,7 +23,8 @@ void write_trajectory_csv(const Robot& robot, const Trajectory& trajectory, std:
       for (int j = 0; j < robot.dof(); ++j) out << ',' << (*values)[j];
     }
     out << ',' << point.err_rot << ',' << point.err_pos << ',' << to_string(point.status) << ','
-        << point.iterations << ',' << point.solve_us << ',' << (point.jump ? 1 : 0) << '\n';
+        << point.iterations << ',' << point.solve_us << ',' << (point.jump ? 1 : 0) << ','
+        << rotation_angle(point.err_rot) << '\n';
   }
 }
 

@@ -10,7 +10,7 @@
 namespace screwik::cli {
 
 // Header: t,x,y,z,qw,qx,qy,qz (target), x_fk,y_fk,z_fk (achieved), q1..qn, dq1..dqn, ddq1..ddqn,
-// err_rot,err_pos,status,iterations,solve_us,jump (0 or 1).
+// err_rot,err_pos,status,iterations,solve_us,jump (0 or 1),err_angle (rad).
 void write_trajectory_csv(const Robot& robot, const Trajectory& trajectory, std::ostream& out);
 
 }  // namespace screwik::cli

@@ -31,8 +31,9 @@ const char* to_string(SolveStatus status) {
 
 std::string SolveResult::brief_report() const {
   char line[256];
-  std::snprintf(line, sizeof line, "%s: %s after %d iterations, Err_R %.3g, Err_P %.3g, %.1f us",
-                backend.c_str(), to_string(status), iterations, err_rot, err_pos, elapsed_us);
+  std::snprintf(
+      line, sizeof line, "%s: %s after %d iterations, Err_R %.3g (%.3g rad), Err_P %.3g, %.1f us",
+      backend.c_str(), to_string(status), iterations, err_rot, err_angle(), err_pos, elapsed_us);
   std::string out = line;
   if (!message.empty()) out += " (" + message + ")";
   return out;
@@ -113,12 +114,8 @@ SolveMonitor::SolveMonitor(const Objective& objective, const RunOptions& options
       result_(result),
       start_(Clock::now()),
       tol_rot_(options.tol_rot),
-      tol_pos_(options.position_tolerance(objective.robot())) {
-  const std::optional<double>& budget = options.time_budget_ms;
-  if (budget && *budget >= 0.0 && *budget <= kLongestBudgetMs) {
-    deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(
-                             std::chrono::duration<double, std::milli>(*budget));
-  }
+      tol_pos_(options.position_tolerance(objective.robot())),
+      deadline_(Deadline::after(start_, options.time_budget_ms)) {
   result_.trace.clear();
   result_.message.clear();
   result_.iterations = 0;
@@ -151,16 +148,11 @@ bool SolveMonitor::converged(const PoseError& error) const {
 bool SolveMonitor::out_of_time() {
   const bool first = !asked_;
   asked_ = true;
-  return !first && deadline_ && Clock::now() >= *deadline_;
+  return !first && deadline_.passed();
 }
 
 double SolveMonitor::elapsed_us() const {
   return std::chrono::duration<double, std::micro>(Clock::now() - start_).count();
-}
-
-std::optional<double> SolveMonitor::remaining_seconds() const {
-  if (!deadline_) return std::nullopt;
-  return std::max(0.0, std::chrono::duration<double>(*deadline_ - Clock::now()).count());
 }
 
 void SolveMonitor::record(int iteration, double f, const PoseError& error, StepKind step) {

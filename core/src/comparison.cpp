@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <numeric>
 
@@ -11,6 +12,16 @@
 #include "screwik/workspace.hpp"
 
 namespace screwik {
+namespace {
+
+// The calling thread's CPU time (POSIX), to tell computation from time the thread was not running.
+double thread_cpu_time_us() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return 1e6 * static_cast<double>(now.tv_sec) + 1e-3 * static_cast<double>(now.tv_nsec);
+}
+
+}  // namespace
 
 std::vector<BackendRun> run_comparison(const Robot& robot, const std::vector<Target>& targets,
                                        const std::vector<Solver>& solvers,
@@ -34,12 +45,15 @@ std::vector<BackendRun> run_comparison(const Robot& robot, const std::vector<Tar
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const Objective objective(robot, targets[t].pose);
     for (std::size_t b = 0; b < solvers.size(); ++b) {
+      const double cpu_start = thread_cpu_time_us();
       const Clock::time_point start = Clock::now();
       solvers[b].solve(objective, *targets[t].seed, options, *workspaces[b], result);
       const Clock::time_point end = Clock::now();
+      const double cpu_end = thread_cpu_time_us();
 
       TargetOutcome& outcome = runs[b].outcomes[t];
       outcome.time_us = std::chrono::duration<double, std::micro>(end - start).count();
+      outcome.cpu_time_us = cpu_end - cpu_start;
       outcome.iterations = result.iterations;
       outcome.restarts = result.restarts;
       outcome.success = verify(robot, targets[t].pose, result.q, tolerance, check).reached();
@@ -58,8 +72,12 @@ TimeStatistics time_statistics(std::vector<double> values) {
   TimeStatistics stats;
   stats.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(n);
   stats.median = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-  const std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(n)));
-  stats.p95 = values[std::max<std::size_t>(rank, 1) - 1];
+  const auto percentile = [&](double p) {
+    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
+    return values[std::max<std::size_t>(rank, 1) - 1];
+  };
+  stats.p95 = percentile(0.95);
+  stats.p999 = percentile(0.999);
   stats.max = values.back();
   return stats;
 }
@@ -68,10 +86,11 @@ BackendSummary summarize(const BackendRun& run) {
   BackendSummary summary;
   summary.name = run.name;
   summary.targets = static_cast<int>(run.outcomes.size());
-  std::vector<double> times;
+  std::vector<double> times, cpu_times;
   double iterations = 0.0, restarts = 0.0;
   for (const TargetOutcome& outcome : run.outcomes) {
     times.push_back(outcome.time_us);
+    cpu_times.push_back(outcome.cpu_time_us);
     iterations += outcome.iterations;
     restarts += outcome.restarts;
     if (outcome.success) {
@@ -83,6 +102,7 @@ BackendSummary summarize(const BackendRun& run) {
   const double n = static_cast<double>(summary.targets);
   summary.success_rate = summary.successes / n;
   summary.time_us = time_statistics(std::move(times));
+  summary.cpu_time_us = time_statistics(std::move(cpu_times));
   summary.mean_iterations = iterations / n;
   summary.mean_restarts = restarts / n;
   return summary;

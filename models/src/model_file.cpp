@@ -5,13 +5,14 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <utility>
 #include <vector>
 
 #include "builtin_robots.hpp"
+#include "located_json.hpp"
 #include "screwik/error.hpp"
 #include "screwik/urdf.hpp"
+#include "text_file.hpp"
 
 namespace screwik {
 namespace {
@@ -26,122 +27,6 @@ bool has_extension(const std::string& path, std::string_view extension) {
     return std::tolower(static_cast<unsigned char>(a)) == b;
   });
 }
-
-// nlohmann's DOM builder, keeping the path of the value being read, so that a value the parser
-// rejects (1e400, which no double holds, or a syntax error) is reported with the joint and field.
-class LocatingParser {
- public:
-  explicit LocatingParser(json& result) : dom_(result) {}
-
-  bool null() {
-    value();
-    return dom_.null();
-  }
-  bool boolean(bool x) {
-    value();
-    return dom_.boolean(x);
-  }
-  bool number_integer(json::number_integer_t x) {
-    value();
-    return dom_.number_integer(x);
-  }
-  bool number_unsigned(json::number_unsigned_t x) {
-    value();
-    return dom_.number_unsigned(x);
-  }
-  bool number_float(json::number_float_t x, const json::string_t& s) {
-    value();
-    return dom_.number_float(x, s);
-  }
-  bool string(json::string_t& x) {
-    value();
-    return dom_.string(x);
-  }
-  bool binary(json::binary_t& x) {
-    value();
-    return dom_.binary(x);
-  }
-  bool start_object(std::size_t n) {
-    value();
-    path_.push_back({false, 0, "", {}});
-    return dom_.start_object(n);
-  }
-  // A key given twice in one object stops the parse: nlohmann would keep the last value silently.
-  bool key(json::string_t& k) {
-    Level& level = path_.back();
-    if (std::find(level.keys.begin(), level.keys.end(), k) != level.keys.end()) {
-      level.key = k;
-      where_ = describe_path();
-      duplicate_ = true;
-      return false;
-    }
-    level.keys.push_back(k);
-    level.key = k;
-    return dom_.key(k);
-  }
-  bool end_object() {
-    path_.pop_back();
-    return dom_.end_object();
-  }
-  bool start_array(std::size_t n) {
-    value();
-    path_.push_back({true, 0, "", {}});
-    return dom_.start_array(n);
-  }
-  bool end_array() {
-    path_.pop_back();
-    return dom_.end_array();
-  }
-  bool parse_error(std::size_t position, const std::string& token,
-                   const nlohmann::detail::exception& e) {
-    where_ = describe_path();
-    return dom_.parse_error(position, token, e);
-  }
-
-  // Whether the parse stopped at a key given twice in one object (where() and field() name it).
-  bool duplicate() const { return duplicate_; }
-  // "joint 3" for a value inside the third joint, "" at the top level.
-  const std::string& where() const { return where_.first; }
-  // The field within it, as a JSON path: "omega[1]", "home[0][3]", or "".
-  const std::string& field() const { return where_.second; }
-
- private:
-  struct Level {
-    bool array;
-    std::size_t values;             // values started so far in this array
-    std::string key;                // the key last read in this object
-    std::vector<std::string> keys;  // every key read in this object
-  };
-
-  void value() {
-    if (!path_.empty() && path_.back().array) ++path_.back().values;
-  }
-
-  std::pair<std::string, std::string> describe_path() const {
-    std::pair<std::string, std::string> where;
-    for (std::size_t i = 0; i < path_.size(); ++i) {
-      const Level& level = path_[i];
-      if (!level.array) {
-        if (!where.second.empty()) where.second += ".";
-        where.second += level.key;
-        continue;
-      }
-      // The innermost array's failing value never started; outer arrays are inside theirs.
-      const std::size_t index = i + 1 == path_.size() ? level.values : level.values - 1;
-      if (i == 1 && where.second == "joints") {
-        where = {"joint " + std::to_string(index + 1), ""};
-      } else {
-        where.second.append("[").append(std::to_string(index)).append("]");
-      }
-    }
-    return where;
-  }
-
-  nlohmann::detail::json_sax_dom_parser<json> dom_;
-  std::vector<Level> path_;
-  std::pair<std::string, std::string> where_;
-  bool duplicate_ = false;
-};
 
 class Reader {
  public:
@@ -243,22 +128,9 @@ Joint parse_joint(const Reader& reader, const json& j, std::size_t index) {
 
 Robot robot_from_json_text(std::string_view text, const std::string& source) {
   const Reader reader(source);
-  json doc;
-  LocatingParser parser(doc);
-  try {
-    if (!json::sax_parse(text.begin(), text.end(), &parser) && parser.duplicate()) {
-      reader.fail(parser.where(), "'" + parser.field() + "' is given twice");
-    }
-  } catch (const json::exception& e) {
-    // Error 406 is a number too large for a double (it would be ±inf): name its field. A syntax
-    // error may lie after the field last read, so it gets the joint and nlohmann's line/column.
-    if (e.id == 406) {
-      reader.fail(parser.where(), "'" + parser.field() +
-                                      "': a number out of the range of a double (" + e.what() +
-                                      "); numbers must be finite");
-    }
-    reader.fail(parser.where(), std::string("not valid JSON: ") + e.what());
-  }
+  LocatedJson parsed = parse_located_json(text, "joints", "joint");
+  if (!parsed.error.empty()) reader.fail(parsed.item, parsed.error);
+  const json& doc = parsed.document;
   if (!doc.is_object()) reader.fail("", "a model is a JSON object");
   reader.allow_only(doc, "", {"name", "description", "length_unit", "joints", "home"});
   const std::string name = doc.contains("name") ? reader.text(doc["name"], "", "name") : source;
@@ -291,11 +163,7 @@ Robot robot_from_json_text(std::string_view text, const std::string& source) {
 }
 
 Robot load_robot_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ModelError("cannot open model file '" + path + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return robot_from_json_text(buffer.str(), path);
+  return robot_from_json_text(read_text_file<ModelError>(path, "model file"), path);
 }
 
 std::string robot_to_json_text(const Robot& robot) {

@@ -4,10 +4,11 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "located_json.hpp"
 #include "screwik/error.hpp"
 #include "screwik/lie_group.hpp"
+#include "text_file.hpp"
 
 namespace screwik {
 namespace {
@@ -80,31 +81,10 @@ AcceptedPose accept_target_pose(const Eigen::Matrix4d& pose, bool orthonormalize
 }
 
 TargetFile read_target_file(const std::string& path, const Robot& robot, bool orthonormalize) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open targets file '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  json doc;
-  try {
-    doc = json::parse(text.str());
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
-  if (!doc.is_object() || !doc.contains("targets") || !doc["targets"].is_array()) {
-    throw InputError(path +
-                     ": expected {\"targets\": [{\"pose\": [[...], ...], \"seed\": [...]}]}");
-  }
-  for (const auto& item : doc.items()) {
-    if (item.key() != "targets") {
-      throw InputError(path + ": unknown key '" + item.key() + "' (allowed: targets)");
-    }
-  }
   TargetFile file;
-  const json& targets = doc["targets"];
-  if (targets.empty()) throw InputError(path + ": 'targets' is empty");
-  for (std::size_t i = 0; i < targets.size(); ++i) {
+  // Each target is read as soon as it is parsed, so that the document is never held whole.
+  const auto read_target = [&](const json& t, std::size_t i) {
     const std::string where = path + ": target " + std::to_string(i + 1);
-    const json& t = targets[i];
     if (!t.is_object()) throw InputError(where + " must be an object with 'pose' (and 'seed')");
     for (const auto& item : t.items()) {
       if (item.key() != "pose" && item.key() != "seed") {
@@ -121,7 +101,23 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
     Target target{accepted.pose, std::nullopt};
     if (t.contains("seed")) target.seed = parse_seed(t["seed"], robot, where + ": 'seed'");
     file.targets.push_back(std::move(target));
+  };
+  const LocatedJson parsed = parse_located_json(read_text_file<InputError>(path, "targets file"),
+                                                "targets", "target", read_target);
+  if (!parsed.error.empty()) {
+    throw InputError(path + ": " + (parsed.item.empty() ? "" : parsed.item + ": ") + parsed.error);
   }
+  const json& doc = parsed.document;
+  if (!doc.is_object() || !doc.contains("targets") || !doc["targets"].is_array()) {
+    throw InputError(path +
+                     ": expected {\"targets\": [{\"pose\": [[...], ...], \"seed\": [...]}]}");
+  }
+  for (const auto& item : doc.items()) {
+    if (item.key() != "targets") {
+      throw InputError(path + ": unknown key '" + item.key() + "' (allowed: targets)");
+    }
+  }
+  if (file.targets.empty()) throw InputError(path + ": 'targets' is empty");
   return file;
 }
 

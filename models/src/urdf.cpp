@@ -6,12 +6,12 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <vector>
 
 #include "screwik/error.hpp"
+#include "text_file.hpp"
 
 namespace screwik {
 namespace {
@@ -204,11 +204,8 @@ Robot robot_from_urdf_text(std::string_view xml, const std::string& base_link,
 
 Robot load_urdf(const std::string& path, const std::string& base_link,
                 const std::string& tip_link) {
-  std::ifstream in(path);
-  if (!in) throw ModelError("cannot open URDF file '" + path + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return robot_from_urdf_text(buffer.str(), base_link, tip_link, path);
+  return robot_from_urdf_text(read_text_file<ModelError>(path, "URDF file"), base_link, tip_link,
+                              path);
 }
 
 bool urdf_support_built() { return true; }

@@ -95,10 +95,18 @@ TEST_F(SolveCommand, OutputHasEveryFieldAndConvergedAnswersReachTheirTargets) {
   int converged = 0;
   for (std::size_t k = 0; k < results.size(); ++k) {
     const json& r = results[k];
-    for (const char* field : {"q", "status", "iterations", "f", "err_rot", "err_pos", "time_us",
-                              "backend", "restart", "message"}) {
+    for (const char* field : {"q", "status", "iterations", "f", "err_rot", "err_angle", "err_pos",
+                              "time_us", "backend", "restart", "message"}) {
       EXPECT_TRUE(r.contains(field)) << "result " << k << " lacks " << field;
     }
+    // The angle between the reached and the target rotation, from screwik's FK by Eigen's
+    // angle-axis, independently of Err_R.
+    const Eigen::Matrix3d reached =
+        forward_kinematics(robot_, vector_from(r.at("q"))).topLeftCorner<3, 3>();
+    const double angle =
+        Eigen::AngleAxisd(Eigen::Matrix3d(poses[k].topLeftCorner<3, 3>().transpose() * reached))
+            .angle();
+    EXPECT_NEAR(r.at("err_angle").get<double>(), angle, 1e-12 + 1e-9 * angle) << "result " << k;
     EXPECT_FALSE(r.contains("trace")) << "a trace without --trace";
     if (r.at("status") == "converged") {
       ++converged;
@@ -188,7 +196,7 @@ TEST_F(SolveCommand, MalformedTargetsFilesFailWithOneLineNamingTheProblem) {
   const ProcessResult missing = run_screwik({"solve", "--robot", "ur5", "--targets",
                                              (dir / "absent.json").string(), "--backend", "niccd"});
   EXPECT_NE(missing.exit_code, 0);
-  EXPECT_NE(missing.err.find("cannot open"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("cannot read"), std::string::npos) << missing.err;
 }
 
 TEST_F(SolveCommand, RotationOffSo3IsRejectedUnlessOrthonormalizeProjectsIt) {
@@ -254,6 +262,56 @@ TEST_F(SolveCommand, PoseFormPrintsAReadableAnswerThatReachesThePose) {
       pose_error(forward_kinematics(robot_, Eigen::Map<Eigen::VectorXd>(q.data(), 6)), target);
   EXPECT_LE(error.rotation, 1e-9);
   EXPECT_LE(error.position, 1e-9 * robot_.length_scale());
+}
+
+// A quaternion pasted with 4 digits (norm 0.99998) is normalised and the solve goes on, with a
+// note on stderr; a norm further than 1e-3 from 1 still needs --orthonormalize.
+TEST_F(SolveCommand, QuaternionWithFewDigitsIsNormalisedWithANote) {
+  const Eigen::VectorXd goal = (Eigen::VectorXd(6) << 0.2, -0.9, 1.2, 0.3, 0.8, -0.4).finished();
+  Eigen::Matrix4d target = forward_kinematics(robot_, goal);
+  const Eigen::Quaterniond exact(Eigen::Matrix3d(target.topLeftCorner<3, 3>()));
+  const auto four_digits = [](double x) { return std::round(x * 1e4) / 1e4; };
+  const Eigen::Quaterniond pasted(four_digits(exact.w()), four_digits(exact.x()),
+                                  four_digits(exact.y()), four_digits(exact.z()));
+  ASSERT_GT(std::abs(pasted.norm() - 1.0), 1e-6) << "the rounding must move the norm off 1";
+  char pose[256];
+  std::snprintf(pose, sizeof pose, "%.17g %.17g %.17g %.4f %.4f %.4f %.4f", target(0, 3),
+                target(1, 3), target(2, 3), pasted.w(), pasted.x(), pasted.y(), pasted.z());
+  const ProcessResult run = run_screwik({"solve", "--robot", "ur5", "--pose", pose});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("normalised the --pose quaternion"), std::string::npos) << run.err;
+  EXPECT_NE(run.out.find("converged"), std::string::npos) << run.out;
+}
+
+TEST_F(SolveCommand, PoseNotReachedExitsWithThree) {
+  const ProcessResult run = run_screwik(
+      {"solve", "--robot", "ur5", "--pose", "90000 0 0 1 0 0 0", "--max-restarts", "2"});
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_EQ(run.out.find("converged"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("--q"), std::string::npos) << "the best answer is still printed";
+}
+
+// --tol-angle A is the bound Err_R ≤ 2√2 sin(A/2): the same solve as that --tol-rot, and a
+// result within it.
+TEST_F(SolveCommand, AngleToleranceIsTheRotationBoundOfThatAngle) {
+  std::vector<Eigen::Matrix4d> poses;
+  const json document = reachable_targets(4, poses);
+  const double angle = 0.05;
+  char tol_rot[32];
+  std::snprintf(tol_rot, sizeof tol_rot, "%.17g", 2.0 * std::sqrt(2.0) * std::sin(angle / 2));
+  const ProcessResult by_angle = solve_file(document, {"--tol-angle", "0.05", "--tol-pos", "1"});
+  const ProcessResult by_rot = solve_file(document, {"--tol-rot", tol_rot, "--tol-pos", "1"});
+  ASSERT_EQ(by_angle.exit_code, 0) << by_angle.err;
+  ASSERT_EQ(by_rot.exit_code, 0) << by_rot.err;
+  const json a = json::parse(by_angle.out).at("results");
+  const json b = json::parse(by_rot.out).at("results");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].at("q"), b[k].at("q")) << "target " << k;
+    if (a[k].at("status") == "converged") {
+      EXPECT_LE(a[k].at("err_angle").get<double>(), angle * (1 + 1e-12)) << "target " << k;
+    }
+  }
 }
 
 TEST_F(SolveCommand, NonUnitQuaternionIsRejectedUnlessOrthonormalize) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 
@@ -110,6 +111,24 @@ TEST(Verification, WorkspaceFormLeavesFkInTheWorkspace) {
   const Verification v = verify(robot, planar_3r_pose(q), q, {1e-12, 1e-9}, ws);
   EXPECT_TRUE(v.reached());
   EXPECT_LT((ws.pose - planar_3r_pose(q)).norm(), 1e-9);
+}
+
+// Err_R as an angle: rotation_angle(‖R − R_e‖_F) against Eigen's angle-axis of R_eᵀR, for angles
+// across (0, π), and rotation_error_of_angle as its inverse.
+TEST(Verification, RotationAngleOfErrRIsTheAngleBetweenTheRotations) {
+  for (int k = 1; k < 200; ++k) {
+    const double angle = k * 3.14159265358979 / 200.0;
+    const Eigen::Vector3d axis = Eigen::Vector3d(std::sin(k), std::cos(3.0 * k), 0.5).normalized();
+    const Eigen::Matrix3d target = Eigen::AngleAxisd(0.1 * k, Eigen::Vector3d::UnitZ()).matrix();
+    const Eigen::Matrix3d reached = target * Eigen::AngleAxisd(angle, axis).matrix();
+    const double err_rot = (reached - target).norm();
+    const double expected =
+        Eigen::AngleAxisd(Eigen::Matrix3d(target.transpose() * reached)).angle();
+    EXPECT_NEAR(rotation_angle(err_rot), expected, 1e-12) << "angle " << angle;
+    EXPECT_NEAR(rotation_error_of_angle(expected), err_rot, 1e-12) << "angle " << angle;
+  }
+  EXPECT_EQ(rotation_angle(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(rotation_error_of_angle(4.0), 2.0 * std::sqrt(2.0));
 }
 
 }  // namespace

@@ -274,7 +274,7 @@ TEST(ModelFileErrors, DuplicateKeysAndEmptyChainsAreErrors) {
 
 TEST(ModelFileErrors, MissingFileIsNamed) {
   EXPECT_THAT(model_error_of([] { load_robot("no/such/robot.json"); }),
-              HasSubstr("cannot open model file 'no/such/robot.json'"));
+              HasSubstr("cannot read model file 'no/such/robot.json'"));
 }
 
 TEST(ModelFileErrors, BaseOrTipLinkForANonUrdfModelIsAnError) {

@@ -503,7 +503,7 @@ TEST(ShippedUrdf, AUrdfSavedUnderAnotherNameIsLoadedAsUrdf) {
 
 TEST(UrdfErrors, MissingFileIsNamed) {
   EXPECT_THAT(model_error_of([] { load_robot("no/such/arm.urdf", "base_link", "tool0"); }),
-              HasSubstr("cannot open URDF file 'no/such/arm.urdf'"));
+              HasSubstr("cannot read URDF file 'no/such/arm.urdf'"));
 }
 
 }  // namespace

@@ -122,7 +122,8 @@ TEST_P(BackendTest, AWorkspaceOutlivesTheObjectsOfEachSolve) {
 
 // A spent budget (0 ms, so that the test does not depend on the machine's speed) and no
 // iteration bound to speak of, from a seed that does not meet the tolerances: the status must
-// say that time ran out.
+// say that time ran out, after the one step that a budget of 0 means (the mechanism that keeps
+// every backend's overrun to about one step).
 TEST_P(BackendTest, ReportsTheTimeLimitWhenTheBudgetIsSpent) {
   const Robot robot = builtin_robot("wam7r");
   const auto& paper = test::paper_robot("wam7r");
@@ -131,6 +132,7 @@ TEST_P(BackendTest, ReportsTheTimeLimitWhenTheBudgetIsSpent) {
   options.time_budget_ms = 0.0;
   const SolveResult result = backend()->solve(objective, paper.theta_in.at("in"), options);
   EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.brief_report();
+  EXPECT_LE(result.iterations, 1) << result.brief_report();
   EXPECT_TRUE(result.q.allFinite());
 }
 

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
@@ -7,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string_view>
 
 #include "kdl_chain.hpp"
@@ -39,8 +41,9 @@ class CountingFkSolver final : public KDL::ChainFkSolverPos_recursive {
   int calls = 0;
 };
 
-// KDL fixes maxiter and eps at construction. A solve uses at most two pairs (full slices and a
-// last, shorter one), so the last two solvers built are kept.
+// KDL fixes maxiter and eps at construction. A solve uses at most three pairs (full slices,
+// one-iteration slices near the deadline and a last, shorter one), so the last three solvers built
+// are kept.
 template <class Solver>
 class SolverCache {
  public:
@@ -52,7 +55,7 @@ class SolverCache {
       }
     }
     Slot& slot = slots_[next_];
-    next_ = 1 - next_;
+    next_ = (next_ + 1) % kSlots;
     slot.solver = make(max_iterations, eps);
     slot.max_iterations = max_iterations;
     slot.eps = eps;
@@ -65,7 +68,8 @@ class SolverCache {
     unsigned max_iterations = 0;
     double eps = 0.0;
   };
-  Slot slots_[2];
+  static constexpr int kSlots = 3;
+  Slot slots_[kSlots];
   int next_ = 0;
 };
 
@@ -88,9 +92,25 @@ class KdlWorkspace : public BackendWorkspace {
   virtual SliceOutcome run_slice(const KDL::Frame& target, unsigned max_iterations, double eps) = 0;
   virtual const char* describe(int code) const = 0;
 
+  // The iterations of the next slice: `longest`, unless what is left of the budget may not hold
+  // that many, then one (also before any slice has been timed), so that a run overruns its
+  // budget by at most one iteration.
+  int slice_length(int longest, std::optional<double> remaining_seconds) const {
+    if (!remaining_seconds) return longest;
+    if (seconds_per_iteration == 0.0) return 1;
+    return *remaining_seconds >= longest * seconds_per_iteration ? longest : 1;
+  }
+  // Learns the time of one iteration from a slice; it falls slowly and rises at once, so that
+  // slice_length errs towards short slices.
+  void time_slice(double seconds, int iterations) {
+    if (iterations <= 0) return;
+    seconds_per_iteration = std::max(seconds / iterations, 0.75 * seconds_per_iteration);
+  }
+
   const double length_factor;  // metres per model unit
   const KDL::Chain chain;      // the KDL solvers hold references to it
   KDL::JntArray q_in, q_out;
+  double seconds_per_iteration = 0.0;  // 0: no slice timed yet
 };
 
 class NrJlWorkspace final : public KdlWorkspace {
@@ -240,12 +260,15 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
       status = SolveStatus::kIterationLimit;
       break;
     }
-    // A spent budget (0: one step) gets a slice of one iteration.
-    const bool spent = monitor.remaining_seconds() == 0.0;
-    const int slice = std::min(spent ? 1 : parameters_.slice_iterations,
-                               options.max_iterations - iterations);
+    const int slice =
+        std::min(ws.slice_length(parameters_.slice_iterations, monitor.remaining_seconds()),
+                 options.max_iterations - iterations);
     to_kdl_joints(robot, q, k, ws.q_in);
+    const auto slice_start = std::chrono::steady_clock::now();
     const SliceOutcome outcome = ws.run_slice(target, static_cast<unsigned>(slice), eps);
+    ws.time_slice(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - slice_start).count(),
+        outcome.iterations);
     iterations += outcome.iterations;
     from_kdl_joints(robot, ws.q_out, k, q);
     error = objective.pose_error(q, ws.kinematics);

@@ -4,8 +4,8 @@
 namespace screwik::native {
 
 StepKind IccdBackend::iterate(const Objective& objective, const NiccdOptions& parameters,
-                              NativeWorkspace& ws, IterationState&) const {
-  iccd_pass(objective, parameters, ws.q, ws);
+                              NativeWorkspace& ws, IterationState& state) const {
+  iccd_pass(objective, parameters, ws.q, ws, state.monitor->deadline());
   return steps::kIccd;
 }
 

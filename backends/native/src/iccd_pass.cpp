@@ -9,9 +9,9 @@
 namespace screwik::native {
 // Err_g and flag_ca2 start afresh for every group (the printed Algorithm 1 sets them once in
 // line 1, which would skip every group after the first one).
-void iccd_update_group(const Objective& objective, const NiccdOptions& parameters,
-                       const JointGroup& group, Eigen::Ref<Eigen::VectorXd> q,
-                       NativeWorkspace& ws) {
+int iccd_update_group(const Objective& objective, const NiccdOptions& parameters,
+                      const JointGroup& group, Eigen::Ref<Eigen::VectorXd> q, NativeWorkspace& ws,
+                      const Deadline& deadline) {
   const Robot& robot = objective.robot();
   const int first = group.first;
   const int size = group.size;
@@ -20,7 +20,9 @@ void iccd_update_group(const Objective& objective, const NiccdOptions& parameter
   bool compared = false;  // flag_ca2 == 2: the last step compared Newton with the sweep
   double err_g = std::numeric_limits<double>::infinity();
 
-  for (int inner = 0; inner < parameters.max_inner && (err_g > parameters.epsilon_ca || !compared);
+  int inner = 0;
+  for (; inner < parameters.max_inner && (err_g > parameters.epsilon_ca || !compared) &&
+         (inner == 0 || !deadline.passed());
        ++inner) {
     forward_kinematics(robot, q, kin);
     const double f = objective.value(kin);
@@ -49,17 +51,22 @@ void iccd_update_group(const Objective& objective, const NiccdOptions& parameter
     }
     q.segment(first, size) = chosen->segment(first, size);
   }
+  return inner;
 }
 
-void iccd_pass(const Objective& objective, const NiccdOptions& parameters,
-               Eigen::Ref<Eigen::VectorXd> q, NativeWorkspace& ws) {
+int iccd_pass(const Objective& objective, const NiccdOptions& parameters,
+              Eigen::Ref<Eigen::VectorXd> q, NativeWorkspace& ws, const Deadline& deadline) {
+  int steps = 0;
   for (const JointGroup& group : ws.groups) {
+    if (steps > 0 && deadline.passed()) break;
     if (group.size == 1) {
       coordinate_sweep(objective, q, group.first, 1, ws.kinematics, ws.suffix);  // eq. 55 or eq. 54
+      ++steps;
     } else {
-      iccd_update_group(objective, parameters, group, q, ws);
+      steps += iccd_update_group(objective, parameters, group, q, ws, deadline);
     }
   }
+  return steps;
 }
 
 }  // namespace screwik::native

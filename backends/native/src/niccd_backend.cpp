@@ -57,7 +57,7 @@ StepKind NiccdBackend::iterate(const Objective& objective, const NiccdOptions& p
     // Lines 8–16: the better of Newton and one ICCD pass.
     compared = true;
     ws.q_iccd = ws.q;
-    iccd_pass(objective, parameters, ws.q_iccd, ws);
+    iccd_pass(objective, parameters, ws.q_iccd, ws, state.monitor->deadline());
     if (objective.value(ws.q_iccd, kin) < f_newton) {
       next = &ws.q_iccd;
       step = steps::kIccd;
@@ -84,7 +84,7 @@ StepKind NiccdBackend::iterate(const Objective& objective, const NiccdOptions& p
                                       : state.t / parameters.rescale_factor;
         const Objective rescaled = objective.with_lambda(state.t * objective.lambda());
         ws.q_iccd = *next;
-        iccd_pass(rescaled, parameters, ws.q_iccd, ws);
+        iccd_pass(rescaled, parameters, ws.q_iccd, ws, state.monitor->deadline());
         // Once t has grown so far that the pass minimises one error alone, a larger t lands on
         // the same point and Newton returns to the same minimum, until the iteration limit. So
         // when the pass lands where the previous one did (f within a relative 1e-6), turn one

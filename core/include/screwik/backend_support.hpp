@@ -13,6 +13,7 @@
 
 #include "screwik/backend.hpp"
 #include "screwik/backend_options.hpp"
+#include "screwik/deadline.hpp"
 #include "screwik/error.hpp"
 #include "screwik/pose_error.hpp"
 
@@ -32,8 +33,10 @@ class SolveMonitor {
   // backend asking before each step makes one step even on a budget of 0.
   bool out_of_time();
   double elapsed_us() const;
+  // The end of the run's budget, for inner loops to test between their own steps.
+  const Deadline& deadline() const { return deadline_; }
   // What is left of the budget in seconds (≥ 0), or nullopt without a budget.
-  std::optional<double> remaining_seconds() const;
+  std::optional<double> remaining_seconds() const { return deadline_.remaining_seconds(); }
   // Records iteration `iteration` (0 = the seed) in the trace, when tracing.
   void record(int iteration, double f, const PoseError& error, StepKind step);
 
@@ -56,7 +59,7 @@ class SolveMonitor {
   SolveResult& result_;
   Clock::time_point start_;
   double tol_rot_, tol_pos_;
-  std::optional<Clock::time_point> deadline_;
+  Deadline deadline_;
   bool asked_ = false;
 };
 

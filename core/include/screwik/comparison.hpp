@@ -19,7 +19,8 @@ namespace screwik {
 
 struct TargetOutcome {
   bool success = false;
-  double time_us = 0.0;  // wall-clock time of Solver::solve
+  double time_us = 0.0;      // wall-clock time of Solver::solve
+  double cpu_time_us = 0.0;  // CPU time of the solving thread in Solver::solve
   int iterations = 0;
   int restarts = 0;  // restarts the Solver made for this target
   // "" on success, else the status ("iteration_limit", …) or "rejected_by_fk" when the solver
@@ -45,7 +46,7 @@ std::vector<BackendRun> run_comparison(const Robot& robot, const std::vector<Tar
                                        const ComparisonProgress& progress = {});
 
 struct TimeStatistics {
-  double mean = 0.0, median = 0.0, p95 = 0.0, max = 0.0;
+  double mean = 0.0, median = 0.0, p95 = 0.0, p999 = 0.0, max = 0.0;
 };
 
 struct BackendSummary {
@@ -53,7 +54,8 @@ struct BackendSummary {
   int targets = 0;
   int successes = 0;
   double success_rate = 0.0;
-  TimeStatistics time_us;  // over every target, failures included
+  TimeStatistics time_us;      // over every target, failures included
+  TimeStatistics cpu_time_us;  // the same for the solving thread's CPU time
   double mean_iterations = 0.0;
   double mean_restarts = 0.0;
   std::map<std::string, int> failures;  // failure → how many targets
@@ -62,7 +64,7 @@ struct BackendSummary {
 // The statistics of one solver's run (of at least one target).
 BackendSummary summarize(const BackendRun& run);
 
-// Mean, median, 95th percentile (nearest rank) and maximum of `values` (not empty).
+// Mean, median, 95th and 99.9th percentiles (nearest rank) and maximum of `values` (not empty).
 TimeStatistics time_statistics(std::vector<double> values);
 
 }  // namespace screwik

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "screwik/pose_error.hpp"
+
 namespace screwik {
 
 enum class SolveStatus { kConverged, kIterationLimit, kTimeLimit, kLocalMinimum, kInvalidInput };
@@ -58,6 +60,8 @@ struct SolveResult {
   std::vector<TraceEntry> trace;
 
   bool converged() const { return status == SolveStatus::kConverged; }
+  // The rotation error as the angle in radians between R(q) and R_e (rotation_angle of Err_R).
+  double err_angle() const { return rotation_angle(err_rot); }
   // One line: status, errors, iterations, time.
   std::string brief_report() const;
 };

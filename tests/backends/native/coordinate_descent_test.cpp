@@ -152,5 +152,33 @@ TEST(CoordinateDescent, ParallelRevoluteGroupUpdateNeverRaisesFAndEndsStationary
   EXPECT_EQ(checked, 400);
 }
 
+// The budget's mechanism, not its timing: a deadline already passed ends a pass or a group's inner
+// loop after one inner step, where without one the same inputs take several.
+TEST(CoordinateDescent, PassedDeadlineStopsAfterOneInnerStep) {
+  std::mt19937_64 rng(29);
+  const Robot ur5 = builtin_robot("ur5");
+  NativeWorkspace ws(ur5);
+  const JointGroup group{GroupKind::kParallelRevolute, 1, 3};
+  NiccdOptions parameters;
+  parameters.max_inner = 200;
+  int longer_without = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Objective objective(ur5, forward_kinematics(ur5, test::random_configuration(ur5, rng)));
+    const Eigen::VectorXd seed = test::random_configuration(ur5, rng);
+    Eigen::VectorXd q = seed;
+    EXPECT_EQ(iccd_update_group(objective, parameters, group, q, ws, Deadline::passed_already()),
+              1);
+    q = seed;
+    EXPECT_EQ(iccd_pass(objective, parameters, q, ws, Deadline::passed_already()), 1);
+    q = seed;
+    const int free_group = iccd_update_group(objective, parameters, group, q, ws);
+    q = seed;
+    const int free_pass = iccd_pass(objective, parameters, q, ws);
+    EXPECT_GE(free_pass, static_cast<int>(ws.groups.size()));
+    if (free_group > 1) ++longer_without;
+  }
+  EXPECT_GT(longer_without, 10);
+}
+
 }  // namespace
 }  // namespace screwik::native

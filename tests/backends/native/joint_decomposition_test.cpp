@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -83,7 +84,11 @@ TEST(JointDecomposition, JointDecompositionReproducesValueAndGradient) {
         } else {
           EXPECT_EQ(c.r1, 0.0);
           EXPECT_EQ(c.r2, 0.0);
-          EXPECT_NEAR(c.r3, 2.0 * objective.lambda(), 1e-15 * objective.lambda());  // eq. 41
+          // Eq. 41: r3 = 2λ‖v‖², with v unit to rounding. A normalised 3-vector has
+          // |‖v‖² − 1| ≤ 5ε (normalisation and the sum of squares), the products add 2ε: a bound
+          // from the error analysis, not from one compiler's last bits.
+          constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
+          EXPECT_NEAR(c.r3, 2.0 * objective.lambda(), 2.0 * objective.lambda() * 8 * kEpsilon);
         }
       }
     }

@@ -15,7 +15,10 @@
 // iterations, each slice seeded with the last iterate, and checks screwik's clock and the eq-77
 // errors between slices. NR_JL keeps no state between iterations, so slicing does not change its
 // iterates; LMA restarts its damping at every slice, which is why slices are 50 iterations long
-// (shorter slices cost LMA most of its successes within a 5 ms budget; docs/benchmark.md).
+// (shorter slices cost LMA most of its successes within a 5 ms budget; docs/benchmark.md). Under
+// a time budget, a slice is one iteration long once what is left of the budget may not hold a
+// full slice (timed from the workspace's earlier slices), so that a run overruns its budget by
+// at most about one iteration.
 //
 // KDL's own eps is set from our tolerances so that KDL does not stop before they hold: NR_JL
 // tests each twist component, so eps = min(tol_pos/√3, tol_rot/√6); LMA tests the weighted twist
