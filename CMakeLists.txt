@@ -16,6 +16,7 @@ option(SCREWIK_WITH_URDF "Build URDF loading (urdfdom)" ON)
 option(SCREWIK_BUILD_APPS "Build the screwik command" ON)
 option(SCREWIK_BUILD_TESTS "Build the tests" ON)
 option(SCREWIK_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
+option(SCREWIK_BUILD_PYTHON "Build the Python package (when pybind11 is found)" ON)
 
 include(GNUInstallDirs)
 include(cmake/ScrewikComponent.cmake)
@@ -31,6 +32,18 @@ endif()
 if(SCREWIK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SCREWIK_BUILD_PYTHON)
+  # /usr/bin/python3 first: Debian's interpreter is the one the package is built and tested for.
+  find_program(Python3_EXECUTABLE python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(WARNING "pybind11 or the Python headers not found: the Python package is not built "
+                    "(SCREWIK_BUILD_PYTHON=OFF to silence)")
+  endif()
 endif()
 
 # The installed package: one export file per component (cmake/ScrewikComponent.cmake), loaded by

@@ -11,6 +11,7 @@ packages=(
   libceres-dev libnlopt-dev libnlopt-cxx-dev liborocos-kdl-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 if [[ "${1:-}" == "--print-packages" ]]; then

@@ -3,7 +3,7 @@
 if(SCREWIK_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
-    add_executable(screwik_benchmarks kinematics_benchmark.cpp solve_benchmark.cpp)
+    add_executable(screwik_benchmarks kinematics_benchmark.cpp solve_benchmark.cpp batch_benchmark.cpp)
     target_link_libraries(screwik_benchmarks PRIVATE screwik_test_support screwik::backends
       benchmark::benchmark_main)
   else()

@@ -1,0 +1,118 @@
+#include "screwik/batch.hpp"
+
+#include <atomic>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "screwik/error.hpp"
+#include "screwik/objective.hpp"
+
+namespace screwik {
+
+BatchSolver::BatchSolver(const Solver& solver, const Robot& robot, int threads)
+    : solver_(solver), robot_(robot), nominal_seed_(robot.nominal_configuration()) {
+  if (threads < 1) {
+    throw InputError("a batch needs at least one thread, got " + std::to_string(threads));
+  }
+  for (int t = 0; t < threads; ++t) workspaces_.push_back(solver.make_workspace(robot));
+}
+
+namespace {
+
+// No solution: q and the errors are NaN.
+void mark_invalid(SolveResult& result, int dof, std::size_t index, const std::string& why) {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  result.q.setConstant(dof, nan);
+  result.err_rot = result.err_pos = result.f = nan;
+  result.backend.clear();
+  result.trace.clear();
+  result.status = SolveStatus::kInvalidInput;
+  result.message = "target " + std::to_string(index) + ": " + why;
+  result.iterations = 0;
+  result.restart = 0;
+  result.restarts = 0;
+  result.elapsed_us = 0.0;
+}
+
+}  // namespace
+
+BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const SolverOptions& options,
+                                std::vector<SolveResult>& results, const BatchControl& control) {
+  const std::size_t total = targets.size();
+  results.resize(total);
+  solved_.assign(total, 0);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  std::exception_ptr failure;
+
+  const auto solve_target = [&](std::size_t i, Solver::Workspace& ws) {
+    const Target& target = targets[i];
+    SolveResult& result = results[i];
+    const Eigen::VectorXd& seed = target.seed ? *target.seed : nominal_seed_;
+    try {
+      robot_.check_configuration(seed, "seed");
+      const Objective objective(robot_, target.pose);
+      solver_.solve(objective, seed, options, ws, result);
+    } catch (const InputError& error) {
+      mark_invalid(result, robot_.dof(), i, error.what());
+    }
+  };
+  const auto work = [&](Solver::Workspace& ws) {
+    try {
+      while (!control.stop.stop_requested() && !failed.load(std::memory_order_relaxed)) {
+        const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
+        if (i >= total) return;
+        solve_target(i, ws);
+        solved_[i] = 1;
+        if (control.progress) {
+          const std::lock_guard lock(progress_mutex);
+          control.progress(++done, total);
+        }
+      }
+    } catch (...) {
+      const std::lock_guard lock(progress_mutex);
+      if (!failure) failure = std::current_exception();
+      failed.store(true);
+    }
+  };
+
+  {
+    std::vector<std::jthread> helpers;
+    const std::size_t helper_count =
+        std::min<std::size_t>(workspaces_.size() - 1, total > 0 ? total - 1 : 0);
+    helpers.reserve(helper_count);
+    for (std::size_t t = 0; t < helper_count; ++t) {
+      helpers.emplace_back([&work, &ws = *workspaces_[t + 1]] { work(ws); });
+    }
+    work(*workspaces_[0]);
+  }  // joins the helpers
+  if (failure) std::rethrow_exception(failure);
+
+  BatchSummary summary;
+  for (std::size_t i = 0; i < total; ++i) {
+    if (solved_[i]) {
+      ++summary.solved;
+    } else {
+      mark_invalid(results[i], robot_.dof(), i, "not solved: the batch was stopped");
+    }
+  }
+  summary.stopped = summary.solved < total;
+  return summary;
+}
+
+std::vector<SolveResult> solve_batch(const Solver& solver, const Robot& robot,
+                                     const std::vector<Target>& targets,
+                                     const SolverOptions& options, int threads,
+                                     const BatchControl& control) {
+  BatchSolver batch(solver, robot, threads);
+  std::vector<SolveResult> results;
+  batch.solve(targets, options, results, control);
+  return results;
+}
+
+}  // namespace screwik

@@ -1,0 +1,456 @@
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <stop_token>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bindings.hpp"
+#include "conversions.hpp"
+#include "screwik/batch.hpp"
+#include "screwik/error.hpp"
+#include "screwik/objective.hpp"
+#include "screwik/registry.hpp"
+
+namespace screwik::python {
+
+namespace {
+
+using RobotPtr = std::shared_ptr<Robot>;  // pybind11 holders are not const; Robot is immutable
+
+struct Result {
+  py::array_t<double> q;
+  std::string status;
+  bool converged = false;
+  double err_rot = 0.0, err_pos = 0.0, f = 0.0;
+  int iterations = 0;
+  double time_us = 0.0;
+  std::string backend;
+  int restart = 0, restarts = 0;
+  std::string message;
+};
+
+struct BatchResult {
+  py::array_t<double> q, err_rot, err_pos, time_us;
+  py::array_t<bool> converged;
+  py::array_t<int> iterations, restart;
+  py::list status, message;
+  bool stopped = false;
+};
+
+// The SolverOptions fields a Python Solver takes as keywords (`lambda_`: `lambda` is a keyword).
+SolverOptions solver_options(const py::kwargs& kwargs, BackendSettings& settings) {
+  SolverOptions options;
+  const auto number = [](const py::handle& value, const std::string& key) {
+    try {
+      return value.cast<double>();
+    } catch (const py::cast_error&) {
+      throw py::value_error("Solver option " + key + " must be a number");
+    }
+  };
+  const auto integer = [](const py::handle& value, const std::string& key, long long lowest) {
+    if (!py::isinstance<py::int_>(value) || py::isinstance<py::bool_>(value)) {
+      throw py::value_error("Solver option " + key + " must be an integer");
+    }
+    const long long v = value.cast<long long>();
+    if (v < lowest) {
+      throw py::value_error("Solver option " + key + " must be at least " + std::to_string(lowest) +
+                            ", got " + std::to_string(v));
+    }
+    return v;
+  };
+  const auto positive = [](double v, const std::string& key, bool zero_allowed) {
+    if (std::isnan(v) || v < 0.0 || (!zero_allowed && v == 0.0)) {
+      throw py::value_error("Solver option " + key + " must be " +
+                            (zero_allowed ? "at least 0" : "above 0") + ", got " +
+                            std::to_string(v));
+    }
+    return v;
+  };
+  for (const auto& [key_handle, value] : kwargs) {
+    const std::string key = py::str(key_handle);
+    const bool unset = value.is_none();
+    if (key == "tol_rot") {
+      options.tol_rot = positive(number(value, key), key, true);
+    } else if (key == "tol_pos") {
+      if (!unset) options.tol_pos = positive(number(value, key), key, true);
+    } else if (key == "max_iterations") {
+      options.max_iterations = static_cast<int>(integer(value, key, 1));
+    } else if (key == "time_budget_ms") {
+      if (!unset) options.time_budget_ms = positive(number(value, key), key, false);
+    } else if (key == "max_restarts") {
+      options.max_restarts = static_cast<int>(integer(value, key, 0));
+    } else if (key == "random_seed") {
+      if (!py::isinstance<py::int_>(value) || value.cast<py::int_>() < py::int_(0)) {
+        throw py::value_error("Solver option random_seed must be an integer of at least 0");
+      }
+      options.random_seed = value.cast<std::uint64_t>();
+    } else if (key == "lambda_" || key == "lambda") {
+      if (!unset) options.lambda = positive(number(value, key), key, false);
+    } else if (key == "settings") {
+      if (unset) continue;
+      if (!py::isinstance<py::dict>(value)) {
+        throw py::value_error("Solver option settings must be a dict of backend settings");
+      }
+      for (const auto& [k, v] : value.cast<py::dict>()) {
+        settings[py::str(k)] = py::isinstance<py::bool_>(v) ? (v.cast<bool>() ? "true" : "false")
+                                                            : std::string(py::str(v));
+      }
+    } else {
+      throw py::value_error("Solver has no option '" + key +
+                            "' (known: tol_rot, tol_pos, max_iterations, time_budget_ms, "
+                            "max_restarts, random_seed, lambda_, settings)");
+    }
+  }
+  return options;
+}
+
+class PySolver {
+ public:
+  PySolver(RobotPtr robot, const std::string& chain, const py::kwargs& kwargs)
+      : robot_(std::move(robot)), solver_(make_solver(chain, {})) {
+    if (!robot_) throw py::value_error("Solver needs a robot, got None");
+    BackendSettings settings;
+    options_ = solver_options(kwargs, settings);
+    if (!settings.empty()) solver_ = make_solver(chain, settings);
+    idle_.push_back(solver_.make_workspace(*robot_));  // checks that every backend takes the robot
+  }
+
+  const RobotPtr& robot() const { return robot_; }
+  std::string name() const { return solver_.name(); }
+
+  py::dict options() const {
+    py::dict out;
+    out["tol_rot"] = options_.tol_rot;
+    out["tol_pos"] = options_.tol_pos ? py::cast(*options_.tol_pos) : py::none();
+    out["max_iterations"] = options_.max_iterations;
+    out["time_budget_ms"] =
+        options_.time_budget_ms ? py::cast(*options_.time_budget_ms) : py::none();
+    out["max_restarts"] = options_.max_restarts;
+    out["random_seed"] = options_.random_seed;
+    out["lambda_"] = options_.lambda ? py::cast(*options_.lambda) : py::none();
+    return out;
+  }
+
+  Result solve(const py::handle& target, const py::handle& seed) {
+    const Eigen::Matrix4d pose = target_pose(target, "target");
+    const Eigen::VectorXd q0 =
+        seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
+    const Objective objective(*robot_, pose);  // InputError (ValueError) for a bad rotation
+    SolveResult result;
+    {
+      py::gil_scoped_release release;
+      std::unique_ptr<Solver::Workspace> ws = take_workspace();
+      solver_.solve(objective, q0, options_, *ws, result);
+      give_back(std::move(ws));
+    }
+    if (result.status == SolveStatus::kInvalidInput) throw py::value_error(result.message);
+    Result out;
+    out.q = to_numpy(result.q);
+    out.status = to_string(result.status);
+    out.converged = result.converged();
+    out.err_rot = result.err_rot;
+    out.err_pos = result.err_pos;
+    out.f = result.f;
+    out.iterations = result.iterations;
+    out.time_us = result.elapsed_us;
+    out.backend = result.backend;
+    out.restart = result.restart;
+    out.restarts = result.restarts;
+    out.message = result.message;
+    return out;
+  }
+
+  BatchResult solve_batch(const py::handle& targets, const py::handle& seeds,
+                          const py::handle& threads, const py::handle& progress) {
+    std::vector<Target> batch = batch_targets(targets);
+    batch_seeds(seeds, batch);
+    const int thread_count = threads.is_none() ? default_threads() : checked_threads(threads);
+    if (!progress.is_none() && !PyCallable_Check(progress.ptr())) {
+      throw py::value_error("progress must be callable as progress(done, total)");
+    }
+
+    std::vector<SolveResult> results;
+    std::stop_source stop;
+    std::optional<py::error_already_set> progress_error;
+    BatchControl control;
+    control.stop = stop.get_token();
+    if (!progress.is_none()) {
+      control.progress = [&](std::size_t done, std::size_t total) {
+        py::gil_scoped_acquire acquire;
+        if (progress_error) return;
+        try {
+          const py::object answer = progress(done, total);
+          if (answer.is(py::bool_(false))) stop.request_stop();
+        } catch (py::error_already_set& error) {
+          progress_error = std::move(error);
+          stop.request_stop();
+        }
+      };
+    }
+    BatchSummary summary;
+    {
+      py::gil_scoped_release release;
+      BatchSolver solver(solver_, *robot_, thread_count);
+      summary = solver.solve(batch, options_, results, control);
+    }
+    if (progress_error) throw std::move(*progress_error);
+    return batch_result(results, summary);
+  }
+
+ private:
+  std::unique_ptr<Solver::Workspace> take_workspace() {
+    {
+      const std::lock_guard lock(mutex_);
+      if (!idle_.empty()) {
+        std::unique_ptr<Solver::Workspace> ws = std::move(idle_.back());
+        idle_.pop_back();
+        return ws;
+      }
+    }
+    return solver_.make_workspace(*robot_);
+  }
+  void give_back(std::unique_ptr<Solver::Workspace> ws) {
+    const std::lock_guard lock(mutex_);
+    idle_.push_back(std::move(ws));
+  }
+
+  static int default_threads() {
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+  static int checked_threads(const py::handle& threads) {
+    if (!py::isinstance<py::int_>(threads) || py::isinstance<py::bool_>(threads) ||
+        threads.cast<py::int_>() < py::int_(1) || threads.cast<py::int_>() > py::int_(1024)) {
+      throw py::value_error("threads must be an integer from 1 to 1024, or None (every core)");
+    }
+    return threads.cast<int>();
+  }
+
+  // (N, 4, 4) poses or (N, 7) positions with quaternions, each checked (a rotation in SO(3)).
+  std::vector<Target> batch_targets(const py::handle& targets) const {
+    const DoubleArray array = as_double_array(targets, "targets");
+    const bool matrices = array.ndim() == 3 && array.shape(1) == 4 && array.shape(2) == 4;
+    const bool position_quaternions = array.ndim() == 2 && array.shape(1) == 7;
+    if (!matrices && !position_quaternions) {
+      throw py::value_error(
+          "targets must be an (N, 4, 4) array of poses or an (N, 7) array of x, y, z, qw, qx, qy, "
+          "qz; got shape " +
+          shape_text(array));
+    }
+    const py::ssize_t count = array.shape(0);
+    std::vector<Target> out(static_cast<std::size_t>(count));
+    for (py::ssize_t i = 0; i < count; ++i) {
+      const std::string what = "targets[" + std::to_string(i) + "]";
+      Target& target = out[static_cast<std::size_t>(i)];
+      if (matrices) {
+        const double* data = array.data() + 16 * i;
+        for (int k = 0; k < 16; ++k) {
+          if (!std::isfinite(data[k])) throw py::value_error(what + " contains NaN or infinity");
+        }
+        target.pose = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(data);
+      } else {
+        target.pose = pose_from_position_quaternion(array.data() + 7 * i, what);
+      }
+      try {
+        const Objective check(*robot_, target.pose);
+      } catch (const InputError& error) {
+        throw py::value_error(what + ": " + error.what());
+      }
+    }
+    return out;
+  }
+
+  // None, an (N, dof) array, or a sequence of N entries, each None or dof values.
+  void batch_seeds(const py::handle& seeds, std::vector<Target>& targets) const {
+    if (seeds.is_none()) return;
+    const std::size_t count = targets.size();
+    if (py::isinstance<py::list>(seeds) || py::isinstance<py::tuple>(seeds)) {
+      const py::sequence sequence = py::reinterpret_borrow<py::sequence>(seeds);
+      if (sequence.size() != count) {
+        throw py::value_error("seeds has " + std::to_string(sequence.size()) + " entries for " +
+                              std::to_string(count) + " targets");
+      }
+      for (std::size_t i = 0; i < count; ++i) {
+        if (!sequence[i].is_none()) {
+          targets[i].seed = joint_vector(*robot_, sequence[i], "seeds[" + std::to_string(i) + "]");
+        }
+      }
+      return;
+    }
+    const DoubleArray array = as_double_array(seeds, "seeds");
+    if (array.ndim() != 2 || static_cast<std::size_t>(array.shape(0)) != count ||
+        array.shape(1) != robot_->dof()) {
+      throw py::value_error("seeds must be None, a list, or an (N, dof) = (" +
+                            std::to_string(count) + ", " + std::to_string(robot_->dof()) +
+                            ") array; got shape " + shape_text(array));
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      const py::object row = array[py::int_(i)];
+      targets[i].seed = joint_vector(*robot_, row, "seeds[" + std::to_string(i) + "]");
+    }
+  }
+
+  BatchResult batch_result(const std::vector<SolveResult>& results,
+                           const BatchSummary& summary) const {
+    const auto count = static_cast<py::ssize_t>(results.size());
+    const py::ssize_t dof = robot_->dof();
+    BatchResult out;
+    out.q = py::array_t<double>({count, dof});
+    out.err_rot = py::array_t<double>(count);
+    out.err_pos = py::array_t<double>(count);
+    out.time_us = py::array_t<double>(count);
+    out.converged = py::array_t<bool>(count);
+    out.iterations = py::array_t<int>(count);
+    out.restart = py::array_t<int>(count);
+    double* q = out.q.mutable_data();
+    for (py::ssize_t i = 0; i < count; ++i) {
+      const SolveResult& r = results[static_cast<std::size_t>(i)];
+      std::copy(r.q.data(), r.q.data() + dof, q + i * dof);
+      out.err_rot.mutable_at(i) = r.err_rot;
+      out.err_pos.mutable_at(i) = r.err_pos;
+      out.time_us.mutable_at(i) = r.elapsed_us;
+      out.converged.mutable_at(i) = r.converged();
+      out.iterations.mutable_at(i) = r.iterations;
+      out.restart.mutable_at(i) = r.restart;
+      out.status.append(to_string(r.status));
+      out.message.append(r.message);
+    }
+    out.stopped = summary.stopped;
+    return out;
+  }
+
+  RobotPtr robot_;
+  Solver solver_;
+  SolverOptions options_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Solver::Workspace>> idle_;  // workspaces free for solve()
+};
+
+std::string format_default(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// The Solver's docstring, with the C++ defaults (SolverOptions{}) filled in.
+std::string solver_doc() {
+  const SolverOptions defaults;
+  return R"(Solver(robot, chain="lm", **options)
+
+Inverse kinematics for one robot with a backend or a fallback chain "a+b+c" (see backends()):
+each backend runs from the seed until one converges, then random restarts from seeds drawn within
+the limits. Safe to use from several Python threads at once; solve and solve_batch release the GIL.
+
+Options (keywords; the defaults are the C++ library's SolverOptions):
+  tol_rot=)" +
+         format_default(defaults.tol_rot) +
+         R"(        convergence bound on Err_R (eq. 77)
+  tol_pos=None          bound on Err_P in the robot's length unit; None: 1e-9 * robot.length_scale
+  max_iterations=)" +
+         std::to_string(defaults.max_iterations) +
+         R"(    iteration limit of each backend run
+  time_budget_ms=None   wall-clock budget of a whole solve (chain and restarts); None: no budget
+  max_restarts=)" +
+         std::to_string(defaults.max_restarts) +
+         R"(      random restarts after the chain fails from the seed
+  random_seed=)" +
+         std::to_string(defaults.random_seed) +
+         R"(         seeds the restarts (restart k always uses the k-th seed, per target)
+  lambda_=None          weight of the position error in f = RErr + lambda * PErr; None: the
+                        robot's default (eq. 75)
+  settings=None         backend settings, {"key": value} for every backend of the chain or
+                        {"lm.key": value} for one (see the README, "Backend options")
+
+With no time budget, results are reproducible: the same target and seed give the same q, on any
+number of threads. Bad options, robots or chains are ValueError with the library's message.)";
+}
+
+}  // namespace
+
+void bind_solver(py::module_& m) {
+  py::class_<Result>(m, "SolveResult", "What Solver.solve returns.")
+      .def_readonly("q", &Result::q, "The joint values found (the best ones when not converged).")
+      .def_readonly("status", &Result::status,
+                    "'converged', 'iteration_limit', 'time_limit' or 'local_minimum'.")
+      .def_readonly("converged", &Result::converged, "status == 'converged'.")
+      .def_readonly("err_rot", &Result::err_rot, "Err_R of eq. 77 at q, by screwik's FK.")
+      .def_readonly("err_pos", &Result::err_pos,
+                    "Err_P of eq. 77 at q, in the robot's length unit.")
+      .def_readonly("f", &Result::f, "The objective RErr + lambda * PErr at q.")
+      .def_readonly("iterations", &Result::iterations, "Iterations of every attempt, summed.")
+      .def_readonly("time_us", &Result::time_us, "Wall-clock time of the solve, microseconds.")
+      .def_readonly("backend", &Result::backend, "The backend that produced q.")
+      .def_readonly("restart", &Result::restart, "The restart that produced q (0: from the seed).")
+      .def_readonly("restarts", &Result::restarts, "How many restarts were made.")
+      .def_readonly("message", &Result::message, "Why it did not converge, or ''.")
+      .def("__repr__", [](const Result& r) {
+        std::ostringstream out;
+        out << "<screwik.SolveResult " << r.status << ", err_rot " << r.err_rot << ", err_pos "
+            << r.err_pos << ", " << r.iterations << " iterations, " << r.time_us << " us>";
+        return out.str();
+      });
+
+  py::class_<BatchResult>(m, "BatchResult",
+                          "What Solver.solve_batch returns: one entry per target, in order.")
+      .def_readonly("q", &BatchResult::q, "(N, dof) array of the joint values found.")
+      .def_readonly("status", &BatchResult::status, "N status strings, as SolveResult.status.")
+      .def_readonly("converged", &BatchResult::converged, "(N,) bool array.")
+      .def_readonly("err_rot", &BatchResult::err_rot, "(N,) array of Err_R.")
+      .def_readonly("err_pos", &BatchResult::err_pos, "(N,) array of Err_P.")
+      .def_readonly("iterations", &BatchResult::iterations, "(N,) array of iteration counts.")
+      .def_readonly("time_us", &BatchResult::time_us, "(N,) array of solve times, microseconds.")
+      .def_readonly("restart", &BatchResult::restart,
+                    "(N,) array: the restart that produced each q.")
+      .def_readonly("message", &BatchResult::message, "N messages ('' when converged).")
+      .def_readonly("stopped", &BatchResult::stopped,
+                    "True when progress returned False before every target was solved (the "
+                    "unsolved ones have status 'invalid_input', NaN q).")
+      .def("__len__", [](const BatchResult& r) { return r.status.size(); });
+
+  py::class_<PySolver>(m, "Solver", solver_doc().c_str())
+      .def(py::init<RobotPtr, const std::string&, const py::kwargs&>(), py::arg("robot"),
+           py::arg("chain") = default_solver_chain())
+      .def_property_readonly("robot", &PySolver::robot, "The robot it solves for.")
+      .def_property_readonly("name", &PySolver::name, "The chain, \"a+b+c\".")
+      .def_property_readonly("options", &PySolver::options, "The options in force, as a dict.")
+      .def("solve", &PySolver::solve, py::arg("target"), py::arg("seed") = py::none(),
+           R"(solve(target, seed=None) -> SolveResult
+
+target: a 4x4 pose, 7 values (x, y, z, qw, qx, qy, qz: the order of `screwik solve --pose`), or a
+(position, quaternion) pair; positions in the robot's length unit, the quaternion of norm 1.
+seed: dof joint values to start from; None: robot.nominal_configuration(). Releases the GIL.
+An unreachable target still returns its best q with its status; bad input is ValueError.)")
+      .def("solve_batch", &PySolver::solve_batch, py::arg("targets"), py::arg("seeds") = py::none(),
+           py::arg("threads") = py::none(), py::arg("progress") = py::none(),
+           R"(solve_batch(targets, seeds=None, threads=None, progress=None) -> BatchResult
+
+targets: an (N, 4, 4) array of poses or an (N, 7) array of x, y, z, qw, qx, qy, qz.
+seeds: None (every target from robot.nominal_configuration()), an (N, dof) array, or a list of N
+entries, each None or dof values.
+threads: how many threads solve (None: every core). Each target is solved exactly as solve()
+would solve it, so without a time budget the results are identical for any thread count.
+progress: called as progress(done, total) after each target (from a solving thread, with the
+GIL); returning False stops the batch, an exception stops it and is raised here.
+Every target and seed is checked before solving (ValueError naming targets[i] or seeds[i]); the
+GIL is released while solving.)");
+
+  m.def(
+      "backends",
+      [] {
+        py::dict out;
+        for (const BackendInfo& info : BackendRegistry::global().list()) {
+          out[py::str(info.name)] = info.description;
+        }
+        return out;
+      },
+      "The backends this build has, {name: description}; a Solver's chain joins names with '+'.");
+  m.def("default_chain", &default_solver_chain, "The default chain of Solver: \"lm\".");
+}
+
+}  // namespace screwik::python

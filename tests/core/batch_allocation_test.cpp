@@ -1,0 +1,54 @@
+// A batch allocates nothing per target once warmed up (counted by support/allocation_counter, in
+// an executable of its own since the allocator replacement is global).
+#include <gtest/gtest.h>
+
+#include "screwik/backends/native.hpp"
+#include "screwik/batch.hpp"
+#include "screwik/model_file.hpp"
+#include "screwik/random_targets.hpp"
+#include "support/allocation_counter.hpp"
+
+namespace screwik {
+namespace {
+
+// On the calling thread alone (one thread) a warmed-up batch allocates nothing at all.
+TEST(BatchAllocation, OneThreadAllocatesNothingAfterWarmUp) {
+  BackendRegistry registry;
+  register_native_backends(registry);
+  const Solver solver({registry.make("lm")});
+  const Robot robot = builtin_robot("ur5");
+  std::vector<Target> targets = random_targets(robot, 100, 11, InitialGuess::kNominal);
+  for (std::size_t i = 0; i < targets.size(); i += 2) targets[i].seed.reset();
+  SolverOptions options;
+  options.max_restarts = 20;
+  BatchSolver batch(solver, robot, 1);
+  std::vector<SolveResult> results;
+  batch.solve(targets, options, results);  // warm-up
+  int restarted = 0;
+  for (const SolveResult& result : results) restarted += result.restart > 0;
+  EXPECT_GT(restarted, 0) << "no restart happened: the test shows less";
+  const long count = test::allocations_during([&] { batch.solve(targets, options, results); });
+  EXPECT_EQ(count, 0);
+}
+
+// With helper threads, starting them allocates, but no more for four times the targets.
+TEST(BatchAllocation, TwoThreadsAllocateNothingPerTarget) {
+  BackendRegistry registry;
+  register_native_backends(registry);
+  const Solver solver({registry.make("lm")});
+  const Robot robot = builtin_robot("ur5");
+  const std::vector<Target> targets = random_targets(robot, 400, 12, InitialGuess::kNominal);
+  const std::vector<Target> few(targets.begin(), targets.begin() + 100);
+  BatchSolver batch(solver, robot, 2);
+  std::vector<SolveResult> results;
+  batch.solve(targets, {}, results);  // warm-up, every target
+  std::vector<SolveResult> few_results;
+  batch.solve(few, {}, few_results);
+  const long many_count = test::allocations_during([&] { batch.solve(targets, {}, results); });
+  const long few_count = test::allocations_during([&] { batch.solve(few, {}, few_results); });
+  EXPECT_EQ(many_count, few_count);
+  EXPECT_LE(many_count, 8) << "more than starting one helper thread takes";
+}
+
+}  // namespace
+}  // namespace screwik
