@@ -1,9 +1,11 @@
 # The Python package `screwik` (pybind11): <build>/python/screwik/ holds __init__.py and the
 # compiled _screwik module, so that PYTHONPATH=<build>/python imports it from the build tree;
 # `cmake --install` puts the same folder under <prefix>/${SCREWIK_PYTHON_INSTALL_DIR}.
-set(SCREWIK_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
-    "Where cmake --install puts the Python package, relative to the prefix (Debian's python3 \
-looks in /usr/lib/python3/dist-packages and /usr/local/lib/python3/dist-packages)")
+# lib/python3.X/dist-packages: Debian's python3.X looks there under /usr and /usr/local (and
+# under /usr also in lib/python3/dist-packages, but not under /usr/local).
+set(SCREWIK_PYTHON_INSTALL_DIR
+    lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages CACHE STRING
+    "Where cmake --install puts the Python package, relative to the prefix")
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/screwik)
 pybind11_add_module(screwik_python MODULE
@@ -31,7 +33,7 @@ install(FILES screwik/__init__.py DESTINATION ${SCREWIK_PYTHON_INSTALL_DIR}/scre
 if(SCREWIK_BUILD_TESTS)
   add_test(NAME python_tests
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set(environment PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR})
+  set(environment PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR} PYTHONDONTWRITEBYTECODE=1)
   if(TARGET screwik)  # the command, to compare FK with
     list(APPEND environment SCREWIK_CLI=$<TARGET_FILE:screwik>)
   endif()

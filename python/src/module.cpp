@@ -8,6 +8,9 @@
 
 PYBIND11_MODULE(_screwik, m) {
   m.doc() = "screwik's compiled core; use the screwik package.";
+  // Every docstring starts with its own signature, in Python's terms.
+  pybind11::options options;
+  options.disable_function_signatures();
   screwik::register_builtin_backends();
   screwik::python::bind_robot(m);
   screwik::python::bind_solver(m);

@@ -82,10 +82,13 @@ unit (prismatic).)")
       .def(
           "nominal_configuration",
           [](const Robot& robot) { return to_numpy(robot.nominal_configuration()); },
-          "The middle of the limits (0 for a joint without limits): the default seed.")
+          "nominal_configuration() -> array: the middle of the limits (0 for a joint without "
+          "limits), "
+          "the default seed.")
       .def(
           "model_json", [](const Robot& robot) { return robot_to_json_text(robot); },
-          "The robot as a JSON model file (any robot, URDF-loaded ones included); "
+          "model_json() -> str: the robot as a JSON model file (any robot, URDF-loaded ones "
+          "included); "
           "robot_from_model_text reads it back.")
       .def("__repr__", [](const Robot& robot) {
         return "<screwik.Robot '" + robot.name() + "', " + std::to_string(robot.dof()) +
@@ -125,9 +128,10 @@ malformed model, an unknown link) are ValueError naming the file and the field.)
       "robot_from_model_text(json_text) -> Robot: a robot from the text of a JSON model file "
       "(the format of Robot.model_json()).");
   m.def("builtin_robots", &builtin_robot_names,
-        "The names of the built-in robots: the paper's Tables 1-2, lengths in mm.");
+        "builtin_robots() -> list of str: the built-in robots, the paper's Tables 1-2, lengths in "
+        "mm.");
   m.def("urdf_support", &urdf_support_built,
-        "True when this build of screwik reads URDF (built with urdfdom).");
+        "urdf_support() -> bool: True when this build of screwik reads URDF (built with urdfdom).");
 }
 
 }  // namespace screwik::python

@@ -332,7 +332,15 @@ class PySolver {
   std::vector<std::unique_ptr<Solver::Workspace>> idle_;  // workspaces free for solve()
 };
 
-std::string format_default(double value) {
+// "  name=value    what" lines with the values aligned.
+std::string option_line(const std::string& name_value, const std::string& what) {
+  std::string line = "  " + name_value;
+  line.resize(std::max<std::size_t>(line.size() + 1, 24), ' ');
+  return line + what + "\n";
+}
+
+template <class T>
+std::string text_of(const T& value) {
   std::ostringstream out;
   out << value;
   return out.str();
@@ -348,25 +356,24 @@ each backend runs from the seed until one converges, then random restarts from s
 the limits. Safe to use from several Python threads at once; solve and solve_batch release the GIL.
 
 Options (keywords; the defaults are the C++ library's SolverOptions):
-  tol_rot=)" +
-         format_default(defaults.tol_rot) +
-         R"(        convergence bound on Err_R (eq. 77)
-  tol_pos=None          bound on Err_P in the robot's length unit; None: 1e-9 * robot.length_scale
-  max_iterations=)" +
-         std::to_string(defaults.max_iterations) +
-         R"(    iteration limit of each backend run
-  time_budget_ms=None   wall-clock budget of a whole solve (chain and restarts); None: no budget
-  max_restarts=)" +
-         std::to_string(defaults.max_restarts) +
-         R"(      random restarts after the chain fails from the seed
-  random_seed=)" +
-         std::to_string(defaults.random_seed) +
-         R"(         seeds the restarts (restart k always uses the k-th seed, per target)
-  lambda_=None          weight of the position error in f = RErr + lambda * PErr; None: the
-                        robot's default (eq. 75)
-  settings=None         backend settings, {"key": value} for every backend of the chain or
-                        {"lm.key": value} for one (see the README, "Backend options")
-
+)" + option_line("tol_rot=" + text_of(defaults.tol_rot), "convergence bound on Err_R (eq. 77)") +
+         option_line("tol_pos=None",
+                     "bound on Err_P in the robot's length unit; None: 1e-9 * robot.length_scale") +
+         option_line("max_iterations=" + text_of(defaults.max_iterations),
+                     "iteration limit of each backend run") +
+         option_line("time_budget_ms=None",
+                     "wall-clock budget of a whole solve (chain and restarts); None: no budget") +
+         option_line("max_restarts=" + text_of(defaults.max_restarts),
+                     "random restarts after the chain fails from the seed") +
+         option_line("random_seed=" + text_of(defaults.random_seed),
+                     "seeds the restarts (restart k always uses the k-th seed, per target)") +
+         option_line("lambda_=None",
+                     "weight of the position error in f = RErr + lambda * PErr; None: the robot's "
+                     "default (eq. 75)") +
+         option_line("settings=None",
+                     "backend settings: {\"key\": value} for every backend of the chain, "
+                     "{\"lm.key\": value} for one") +
+         R"(
 With no time budget, results are reproducible: the same target and seed give the same q, on any
 number of threads. Bad options, robots or chains are ValueError with the library's message.)";
 }
@@ -449,8 +456,11 @@ GIL is released while solving.)");
         }
         return out;
       },
-      "The backends this build has, {name: description}; a Solver's chain joins names with '+'.");
-  m.def("default_chain", &default_solver_chain, "The default chain of Solver: \"lm\".");
+      "backends() -> dict: the backends this build has, {name: description}; a Solver's chain "
+      "joins "
+      "names with '+'.");
+  m.def("default_chain", &default_solver_chain,
+        "default_chain() -> str: the default chain of Solver, \"lm\".");
 }
 
 }  // namespace screwik::python

@@ -2,7 +2,8 @@
 #  - consumer/ (find_package(screwik) with every component): it must list every backend of every
 #    library in EXPECTED_LIBRARIES and solve;
 #  - native_consumer/ (COMPONENTS native only), configured with Ceres, NLopt, KDL and urdfdom
-#    made unfindable: it must make lm and lm+niccd by name and solve, run from its own install.
+#    made unfindable: it must make lm and lm+niccd by name and solve, run from its own install;
+#  - the Python package, when built: imported from the prefix, it must solve.
 # With LIBRARY_SOURCE (and LIBRARY_OPTIONS), BUILD_DIR is first configured from that source and
 # built, e.g. as shared libraries; the installed libraries' RPATH is then checked too.
 foreach(var BUILD_DIR CONSUMER_SOURCE NATIVE_CONSUMER_SOURCE WORK_DIR GENERATOR BUILD_TYPE
@@ -77,6 +78,17 @@ foreach(library IN LISTS EXPECTED_LIBRARIES)
   endforeach()
 endforeach()
 expect_line("solve: converged")
+
+# The Python package, when the build has it: /usr/bin/python3 imports it from the prefix and
+# solves (a shared build's libraries found by the module's RPATH alone).
+file(GLOB python_package ${prefix}/lib/python3*/dist-packages)
+if(python_package AND EXISTS ${python_package}/screwik/__init__.py)
+  set(python_code "import screwik; r = screwik.load_robot('ur5'); \
+print('python:', screwik.Solver(r).solve(r.fk([0.1] * 6)).status)")
+  run("python import" ${run_env} PYTHONPATH=${python_package} /usr/bin/python3 -c "${python_code}")
+  message(STATUS "python output:\n${output}")
+  expect_line("python: converged")
+endif()
 
 # Shared libraries: each installed one that needs another finds it beside itself ($ORIGIN), so a
 # consumer linked with only some of them (or with --as-needed) still loads.
