@@ -83,7 +83,8 @@ expect_line("solve: converged")
 # solves (a shared build's libraries found by the module's RPATH alone).
 file(GLOB python_package ${prefix}/lib/python3*/dist-packages)
 if(python_package AND EXISTS ${python_package}/screwik/__init__.py)
-  set(python_code "import screwik; r = screwik.load_robot('ur5'); \
+  # Lines, not ';' (a CMake list separator).
+  set(python_code "import screwik\nr = screwik.load_robot('ur5')\n\
 print('python:', screwik.Solver(r).solve(r.fk([0.1] * 6)).status)")
   run("python import" ${run_env} PYTHONPATH=${python_package} /usr/bin/python3 -c "${python_code}")
   message(STATUS "python output:\n${output}")
