@@ -12,6 +12,7 @@ add_library(screwik_core
   src/joint_configuration.cpp
   src/length_unit.cpp
   src/solver.cpp
+  src/selection.cpp
   src/verification.cpp
   src/random_targets.cpp
   src/trajectory.cpp

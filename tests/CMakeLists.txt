@@ -2,7 +2,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(screwik_test_support STATIC support/paper_reference.cpp support/random_robots.cpp)
+add_library(screwik_test_support STATIC support/paper_reference.cpp support/random_robots.cpp
+  support/ur_analytic_ik.cpp)
 target_include_directories(screwik_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(screwik_test_support PUBLIC screwik::core screwik::models
   PRIVATE nlohmann_json::nlohmann_json)

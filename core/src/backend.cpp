@@ -65,6 +65,8 @@ void Backend::solve(const Objective& given, const Eigen::VectorXd& seed, const R
   result.backend = name();
   result.restart = 0;
   result.restarts = 0;
+  result.selected_by = Selection::kFirst;
+  result.solutions_seen = 0;
   const Robot& robot = objective.robot();
   if (!valid_lambda) {
     monitor.fail(SolveStatus::kInvalidInput, "lambda must be a finite number > 0");
@@ -96,6 +98,7 @@ void Backend::solve(const Objective& given, const Eigen::VectorXd& seed, const R
   }
   normalize(robot, result.q);
   monitor.finish(result.q, end, workspace.kinematics);
+  result.solutions_seen = result.converged() ? 1 : 0;
 }
 
 SolveResult Backend::solve(const Objective& objective, const Eigen::VectorXd& seed,

@@ -42,14 +42,20 @@ double scaled_norm(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& 
   return std::sqrt(sum);
 }
 
-double configuration_distance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& a,
-                              const Eigen::Ref<const Eigen::VectorXd>& b, int first) {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// The scaled distance, joints that `wraps` says are periodic compared modulo 2π.
+template <typename Wraps>
+double distance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& a,
+                const Eigen::Ref<const Eigen::VectorXd>& b, int first, Wraps wraps) {
   const double inverse_length = 1.0 / robot.length_scale();
   double sum = 0.0;
   for (Eigen::Index k = 0; k < a.size(); ++k) {
     const Joint& joint = robot.joint(first + static_cast<int>(k));
     double d = a[k] - b[k];
-    if (joint.is_continuous()) {
+    if (wraps(joint)) {
       d = wrap_angle(d);
     } else if (joint.is_prismatic()) {
       d *= inverse_length;
@@ -57,6 +63,40 @@ double configuration_distance(const Robot& robot, const Eigen::Ref<const Eigen::
     sum += d * d;
   }
   return std::sqrt(sum);
+}
+
+}  // namespace
+
+double configuration_distance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& a,
+                              const Eigen::Ref<const Eigen::VectorXd>& b, int first) {
+  return distance(robot, a, b, first, [](const Joint& joint) { return joint.is_continuous(); });
+}
+
+bool spans_full_turn(const Joint& joint) {
+  return joint.is_revolute() && (!joint.has_limits || joint.upper - joint.lower >= kTwoPi);
+}
+
+double solution_distance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& a,
+                         const Eigen::Ref<const Eigen::VectorXd>& b, int first) {
+  return distance(robot, a, b, first, spans_full_turn);
+}
+
+void nearest_turn(const Robot& robot, Eigen::Ref<Eigen::VectorXd> q,
+                  const Eigen::Ref<const Eigen::VectorXd>& reference, int first) {
+  for (Eigen::Index k = 0; k < q.size(); ++k) {
+    const Joint& joint = robot.joint(first + static_cast<int>(k));
+    if (!joint.has_limits || !spans_full_turn(joint)) continue;
+    // q[k] shifted by whole turns to within π of the reference, then a turn either way.
+    const double near = q[k] + kTwoPi * std::round((reference[k] - q[k]) / kTwoPi);
+    double best = q[k];
+    for (const double candidate : {near - kTwoPi, near, near + kTwoPi}) {
+      if (candidate >= joint.lower && candidate <= joint.upper &&
+          std::abs(candidate - reference[k]) < std::abs(best - reference[k])) {
+        best = candidate;
+      }
+    }
+    q[k] = best;
+  }
 }
 
 }  // namespace screwik

@@ -31,4 +31,20 @@ double scaled_norm(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& 
 double configuration_distance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& a,
                               const Eigen::Ref<const Eigen::VectorXd>& b, int first = 0);
 
+// Whether θ and θ + 2π are both allowed, giving the same pose: a continuous joint, or a revolute
+// joint whose limits span 2π or more.
+bool spans_full_turn(const Joint& joint);
+
+// How far apart two solutions are: configuration_distance with every joint that spans a full turn
+// compared modulo 2π, so that solutions a whole turn apart are one.
+double solution_distance(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& a,
+                         const Eigen::Ref<const Eigen::VectorXd>& b, int first = 0);
+
+// Moves each limited joint of q that spans a full turn by whole turns to the value within its
+// limits nearest `reference`, so that configuration_distance(q, reference) becomes
+// solution_distance(q, reference) for such joints. Continuous joints stay wrapped to (−π, π], the
+// representative every solver returns.
+void nearest_turn(const Robot& robot, Eigen::Ref<Eigen::VectorXd> q,
+                  const Eigen::Ref<const Eigen::VectorXd>& reference, int first = 0);
+
 }  // namespace screwik

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "screwik/selection.hpp"
+
 namespace screwik {
 
 enum class SolveStatus { kConverged, kIterationLimit, kTimeLimit, kLocalMinimum, kInvalidInput };
@@ -55,11 +57,20 @@ struct SolveResult {
   std::string backend;  // the backend that produced q (in a chain: the one that succeeded)
   int restart = 0;      // the Solver's restart that produced q (0: the caller's seed)
   int restarts = 0;     // how many restarts the Solver made in all (0 for a single backend)
+  Selection selected_by = Selection::kFirst;  // the Solver's criterion that chose q
+  int solutions_seen = 0;  // distinct converged solutions seen (a single backend: 1 or 0)
   std::vector<TraceEntry> trace;
 
   bool converged() const { return status == SolveStatus::kConverged; }
   // One line: status, errors, iterations, time.
   std::string brief_report() const;
+};
+
+// One distinct converged solution of Solver::solve_all, with its eq-77 errors.
+struct Solution {
+  Eigen::VectorXd q;
+  double err_rot = 0.0;
+  double err_pos = 0.0;
 };
 
 }  // namespace screwik

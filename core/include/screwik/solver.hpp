@@ -3,6 +3,11 @@
 // drawn within the limits, the way TRAC-IK spends its timeout, bounded by the time budget and by
 // a maximum restart count. Restart k always uses the k-th seed of a generator seeded by
 // `random_seed`, so a run is reproducible whenever the restart count is the bound that binds.
+//
+// Selection (selection.hpp): with `first` the Solver stops at the first solution that converges.
+// Every other criterion searches — restarts go on after a solution converges, until the time
+// budget or the restart bound, whichever comes first — and returns the best of the distinct
+// solutions seen; so does solve_all, which returns them all.
 #pragma once
 
 #include <cstdint>
@@ -12,8 +17,18 @@
 #include <vector>
 
 #include "screwik/backend.hpp"
+#include "screwik/selection.hpp"
+#include "screwik/workspace.hpp"
 
 namespace screwik {
+
+// The time budget of a search (a selection other than first, or solve_all) when SolverOptions
+// gives none, TRAC-IK's default timeout. A budget above kLongestBudgetMs (e.g. infinity) is none:
+// the search is then bounded by max_restarts alone, and reproducible.
+inline constexpr double kDefaultSearchBudgetMs = 5.0;
+// Two converged solutions are the same when their solution_distance (joint_configuration.hpp:
+// radians, lengths divided by L, full-turn joints modulo 2π) is below this.
+inline constexpr double kSameSolutionDistance = 1e-3;
 
 // The options of a whole solve: every backend run of the chain, from the seed and from every
 // restart. (RunOptions, run_options.hpp, are those of one backend run.)
@@ -36,6 +51,8 @@ struct SolverOptions {
   std::optional<double> lambda;
   // Record each run's trace (the result keeps that of the run that produced it).
   bool record_trace = false;
+  // Which converged solution to return (selection.hpp); all but kFirst search the whole budget.
+  Selection select = Selection::kFirst;
 
   // The options of each backend run, without a time budget (the Solver gives each run what is
   // left of time_budget_ms).
@@ -60,20 +77,41 @@ class Solver {
     Eigen::VectorXd seed;
     RunOptions run;  // the options of the run in progress (what is left of the time budget)
     SolveResult attempt;
+    // The distinct converged solutions of the search in progress: the first `solutions_found`
+    // entries (the others are kept so that their storage is reused).
+    std::vector<Solution> solutions;
+    int solutions_found = 0;
+    std::optional<screwik::Workspace> kinematics;  // for the Jacobian measures
   };
   std::unique_ptr<Workspace> make_workspace(const Robot& robot) const;
 
-  // The best result found: the first converged one, else the one with the lowest f. Its
-  // `backend` and `restart` say which backend and which restart produced it; `iterations` and
-  // `elapsed_us` add up every attempt, `restarts` counts the restarts made; status time_limit when
-  // the budget ran out first. Bad input (a seed, an option, a workspace for another robot) is
-  // kInvalidInput with a message, never an exception.
+  // The best result found: the converged one options.select picks (kFirst: the first), else the
+  // one with the lowest f. Its `backend` and `restart` say which backend and which restart
+  // produced it; `iterations` and `elapsed_us` add up every attempt, `restarts` counts the
+  // restarts made, `selected_by` is options.select and `solutions_seen` the number of distinct
+  // converged solutions met (kFirst: 1 or 0); status time_limit when the budget ran out before any
+  // converged. With kClosest, limited joints that span a full turn are moved by whole turns to
+  // the representative nearest the seed (nearest_turn). Bad input (a seed, an option, a workspace
+  // for another robot) is kInvalidInput with a message, never an exception.
   void solve(const Objective& objective, const Eigen::VectorXd& seed, const SolverOptions& options,
              Workspace& workspace, SolveResult& result) const;
   SolveResult solve(const Objective& objective, const Eigen::VectorXd& seed,
                     const SolverOptions& options = {}) const;
 
+  // Searches as a selection other than first does, whatever options.select is, and fills
+  // `solutions` with every distinct converged solution found (in the order found, each as its
+  // backend returned it); `result` is the one options.select picks, as solve would return it.
+  // Allocates only when `solutions` or the workspace's list grows.
+  void solve_all(const Objective& objective, const Eigen::VectorXd& seed,
+                 const SolverOptions& options, Workspace& workspace, SolveResult& result,
+                 std::vector<Solution>& solutions) const;
+  std::vector<Solution> solve_all(const Objective& objective, const Eigen::VectorXd& seed,
+                                  const SolverOptions& options = {}) const;
+
  private:
+  void search(const Objective& objective, const Eigen::VectorXd& seed, const SolverOptions& options,
+              bool search_all, Workspace& workspace, SolveResult& result) const;
+
   std::vector<std::shared_ptr<const Backend>> chain_;
 };
 

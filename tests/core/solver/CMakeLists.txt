@@ -1,1 +1,2 @@
 screwik_add_test(core_solver_test BUILTIN_BACKENDS SOURCES solver_test.cpp)
+screwik_add_test(core_solver_selection_test BUILTIN_BACKENDS SOURCES selection_test.cpp)
