@@ -84,20 +84,17 @@ void Solver::solve(const Objective& objective, const Eigen::VectorXd& seed,
 }
 
 void Solver::solve_all(const Objective& objective, const Eigen::VectorXd& seed,
-                       const SolverOptions& options, Workspace& ws, SolveResult& result,
-                       std::vector<Solution>& solutions) const {
+                       const SolverOptions& options, Workspace& ws, SolveResult& result) const {
   search(objective, seed, options, true, ws, result);
-  solutions.resize(static_cast<std::size_t>(ws.solutions_found));
-  for (std::size_t s = 0; s < solutions.size(); ++s) solutions[s] = ws.solutions[s];
 }
 
 std::vector<Solution> Solver::solve_all(const Objective& objective, const Eigen::VectorXd& seed,
                                         const SolverOptions& options) const {
   auto ws = make_workspace(objective.robot());
   SolveResult result;
-  std::vector<Solution> solutions;
-  solve_all(objective, seed, options, *ws, result, solutions);
-  return solutions;
+  solve_all(objective, seed, options, *ws, result);
+  const std::span<const Solution> found = ws->found_solutions();
+  return {found.begin(), found.end()};
 }
 
 void Solver::search(const Objective& objective, const Eigen::VectorXd& seed,

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -77,8 +78,12 @@ class Solver {
     Eigen::VectorXd seed;
     RunOptions run;  // the options of the run in progress (what is left of the time budget)
     SolveResult attempt;
-    // The distinct converged solutions of the search in progress: the first `solutions_found`
-    // entries (the others are kept so that their storage is reused).
+    // The distinct converged solutions of the last search, in the order found (each as its
+    // backend returned it); valid until the next solve with this workspace.
+    std::span<const Solution> found_solutions() const {
+      return {solutions.data(), static_cast<std::size_t>(solutions_found)};
+    }
+    // Their storage: the first `solutions_found` entries (the others are kept for reuse).
     std::vector<Solution> solutions;
     int solutions_found = 0;
     std::optional<screwik::Workspace> kinematics;  // for the Jacobian measures
@@ -98,13 +103,12 @@ class Solver {
   SolveResult solve(const Objective& objective, const Eigen::VectorXd& seed,
                     const SolverOptions& options = {}) const;
 
-  // Searches as a selection other than first does, whatever options.select is, and fills
-  // `solutions` with every distinct converged solution found (in the order found, each as its
-  // backend returned it); `result` is the one options.select picks, as solve would return it.
-  // Allocates only when `solutions` or the workspace's list grows.
+  // Searches as a selection other than first does, whatever options.select is; every distinct
+  // converged solution found is then workspace.found_solutions(), and `result` the one
+  // options.select picks, as solve would return it. Allocates only when the workspace's list of
+  // solutions grows.
   void solve_all(const Objective& objective, const Eigen::VectorXd& seed,
-                 const SolverOptions& options, Workspace& workspace, SolveResult& result,
-                 std::vector<Solution>& solutions) const;
+                 const SolverOptions& options, Workspace& workspace, SolveResult& result) const;
   std::vector<Solution> solve_all(const Objective& objective, const Eigen::VectorXd& seed,
                                   const SolverOptions& options = {}) const;
 

@@ -2,6 +2,7 @@
 // support/allocation_counter (its own executable: the allocator replacement is global).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "screwik/backends/native.hpp"
@@ -75,6 +76,42 @@ TEST(NativeAllocation, SolverWithRestartsAllocatesNothingAfterWarmUp) {
     });
     EXPECT_EQ(count, 0) << robot_name;
     if (robot_name == "ur5") EXPECT_GT(restarted, 0) << "no restart happened: the test shows less";
+  }
+}
+
+// A search (every criterion but first, and solve_all) keeps its distinct solutions in the
+// workspace: once the list has grown to what the targets need, searching allocates nothing.
+TEST(NativeAllocation, SearchesAllocateNothingAfterWarmUp) {
+  BackendRegistry registry;
+  register_native_backends(registry);
+  const Solver solver({registry.make("lm")});
+  std::mt19937_64 rng(3);
+  for (const std::string robot_name : {"ur5", "wam7r"}) {
+    const Robot robot = builtin_robot(robot_name);
+    std::vector<Objective> objectives;
+    for (int k = 0; k < 5; ++k) {
+      objectives.emplace_back(robot,
+                              forward_kinematics(robot, test::random_configuration(robot, rng)));
+    }
+    const Eigen::VectorXd seed = robot.nominal_configuration();
+    const auto ws = solver.make_workspace(robot);
+    SolverOptions options;
+    options.max_restarts = 40;
+    options.time_budget_ms = std::numeric_limits<double>::infinity();  // the restarts bound it
+    SolveResult result;
+    const auto search_every_way = [&] {
+      for (const Objective& objective : objectives) {
+        for (const Selection select :
+             {Selection::kClosest, Selection::kManipulability, Selection::kCondition}) {
+          options.select = select;
+          solver.solve(objective, seed, options, *ws, result);
+        }
+        solver.solve_all(objective, seed, options, *ws, result);
+      }
+    };
+    search_every_way();
+    EXPECT_EQ(test::allocations_during(search_every_way), 0) << robot_name;
+    EXPECT_GT(result.solutions_seen, 1) << "no search happened: the test shows less";
   }
 }
 

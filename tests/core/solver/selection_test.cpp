@@ -11,6 +11,7 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <span>
 
 #include "screwik/joint_configuration.hpp"
 #include "screwik/lie_group.hpp"
@@ -362,13 +363,13 @@ TEST_F(Ur5WithLm, SolveAllFindsEveryAnalyticSolutionWithNoneSpuriousOrDuplicated
   std::mt19937_64 rng(29);
   const int poses = 100;
   int complete = 0;
-  std::vector<Solution> found;
   SolveResult result;
   for (int k = 0; k < poses; ++k) {
     const Eigen::Matrix4d target = forward_kinematics(robot, random_within(robot, rng));
     const std::vector<Eigen::VectorXd> truth = test::ur_inverse(geometry, target);
     solver.solve_all(Objective(robot, target), robot.nominal_configuration(),
-                     search_options(Selection::kFirst, 200), *ws, result, found);
+                     search_options(Selection::kFirst, 200), *ws, result);
+    const std::span<const Solution> found = ws->found_solutions();
     EXPECT_EQ(result.solutions_seen, static_cast<int>(found.size()));
     std::vector<Eigen::VectorXd> found_q;
     bool spurious = false;
