@@ -58,10 +58,10 @@ std::vector<std::string> header_lines(const ComparisonReport& report) {
                 report.tolerance.name.c_str());
   lines.emplace_back(line);
   std::snprintf(line, sizeof line,
-                "per target: %s budget, %d iterations per backend run, up to %d restarts; times "
-                "in \u00b5s include failures",
+                "per target: %s budget, %d iterations per backend run, up to %d restarts, "
+                "solution selected by %s; times in \u00b5s include failures",
                 options.time_budget_ms ? format("%g ms", *options.time_budget_ms).c_str() : "no",
-                options.max_iterations, options.max_restarts);
+                options.max_iterations, options.max_restarts, to_string(options.select));
   lines.emplace_back(line);
   lines.push_back("machine: " + report.machine + "; build: " + report.build_type);
   return lines;
@@ -188,6 +188,7 @@ json report_to_json(const ComparisonReport& report) {
       {"time_budget_ms", options.time_budget_ms ? json(*options.time_budget_ms) : json(nullptr)},
       {"max_iterations", options.max_iterations},
       {"max_restarts", options.max_restarts},
+      {"select", to_string(options.select)},
       {"peer", report.peer.empty() ? json(nullptr) : json(report.peer)},
       {"machine", report.machine},
       {"build_type", report.build_type},

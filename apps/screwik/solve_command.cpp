@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <span>
 
 #include "commands.hpp"
 #include "json_values.hpp"
@@ -31,15 +32,33 @@ struct SolveCommandOptions {
   std::string output;
   bool trace = false;
   bool orthonormalize = false;
+  bool all = false;
   SolverFlags solver;
 };
 
+json solutions_to_json(std::span<const Solution> solutions) {
+  json out = json::array();
+  for (const Solution& solution : solutions) {
+    out.push_back({{"q", vector_to_json(solution.q)},
+                   {"err_rot", solution.err_rot},
+                   {"err_pos", solution.err_pos}});
+  }
+  return out;
+}
+
 json result_to_json(const SolveResult& result, bool with_trace) {
-  json out = {{"q", vector_to_json(result.q)},   {"status", to_string(result.status)},
-              {"iterations", result.iterations}, {"f", result.f},
-              {"err_rot", result.err_rot},       {"err_pos", result.err_pos},
-              {"time_us", result.elapsed_us},    {"backend", result.backend},
-              {"restart", result.restart},       {"message", result.message}};
+  json out = {{"q", vector_to_json(result.q)},
+              {"status", to_string(result.status)},
+              {"iterations", result.iterations},
+              {"f", result.f},
+              {"err_rot", result.err_rot},
+              {"err_pos", result.err_pos},
+              {"time_us", result.elapsed_us},
+              {"backend", result.backend},
+              {"restart", result.restart},
+              {"message", result.message},
+              {"selected_by", to_string(result.selected_by)},
+              {"solutions_seen", result.solutions_seen}};
   if (with_trace) {
     json trace = json::array();
     for (const TraceEntry& entry : result.trace) {
@@ -55,25 +74,38 @@ json result_to_json(const SolveResult& result, bool with_trace) {
   return out;
 }
 
-void print_readable(const Robot& robot, const std::string& solver, const SolveResult& result) {
+std::string q_argument(const Eigen::VectorXd& values) {
+  std::string q;
+  for (double value : values) {
+    char item[32];
+    std::snprintf(item, sizeof item, "%s%.17g", q.empty() ? "" : " ", value);
+    q += item;
+  }
+  return q;
+}
+
+void print_readable(const Robot& robot, const std::string& solver, const SolveResult& result,
+                    std::span<const Solution> solutions, bool all) {
   const std::string unit = robot.length_unit().empty() ? "model units" : robot.length_unit();
   std::printf("%s, solver %s: %s after %d iterations in %.1f us (backend %s, restart %d)\n",
               robot.name().c_str(), solver.c_str(), to_string(result.status), result.iterations,
               result.elapsed_us, result.backend.c_str(), result.restart);
   if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
+  std::printf("  selected by %s among %d distinct solution(s) seen\n",
+              to_string(result.selected_by), result.solutions_seen);
   std::printf("  Err_R = %.3g, Err_P = %.3g %s\n", result.err_rot, result.err_pos, unit.c_str());
   for (int i = 0; i < result.q.size() && i < robot.dof(); ++i) {
     const Joint& joint = robot.joint(i);
     std::printf("  %-12s %+.12f %s\n", joint.name.c_str(), result.q[i],
                 joint.is_revolute() ? "rad" : unit.c_str());
   }
-  std::string q;
-  for (double value : result.q) {
-    char item[32];
-    std::snprintf(item, sizeof item, "%s%.17g", q.empty() ? "" : " ", value);
-    q += item;
+  std::printf("  --q \"%s\"\n", q_argument(result.q).c_str());
+  if (!all) return;
+  std::printf("  all %zu distinct solutions:\n", solutions.size());
+  for (const Solution& solution : solutions) {
+    std::printf("    --q \"%s\"  (Err_R %.3g, Err_P %.3g)\n", q_argument(solution.q).c_str(),
+                solution.err_rot, solution.err_pos);
   }
-  std::printf("  --q \"%s\"\n", q.c_str());
 }
 
 void write_json(const json& document, const std::string& path) {
@@ -130,12 +162,18 @@ int run_solve(const SolveCommandOptions& options) {
   for (const Target& target : file.targets) {
     const Objective objective(robot, target.pose);
     const Eigen::VectorXd seed = target.seed.value_or(robot.nominal_configuration());
-    solver.solve(objective, seed, solver_options, *workspace, result);
-    results.push_back(result_to_json(result, options.trace));
+    if (options.all) {
+      solver.solve_all(objective, seed, solver_options, *workspace, result);
+      results.push_back(result_to_json(result, options.trace));
+      results.back()["solutions"] = solutions_to_json(workspace->found_solutions());
+    } else {
+      solver.solve(objective, seed, solver_options, *workspace, result);
+      results.push_back(result_to_json(result, options.trace));
+    }
   }
   const json document = {{"robot", robot.name()}, {"backend", solver.name()}, {"results", results}};
   if (!options.pose.empty()) {
-    print_readable(robot, solver.name(), result);
+    print_readable(robot, solver.name(), result, workspace->found_solutions(), options.all);
     if (!options.output.empty()) write_json(document, options.output);
   } else {
     write_json(document, options.output);
@@ -165,6 +203,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   command->add_option("--output", options->output, "write the results JSON here (default: stdout)");
   command->add_flag("--trace", options->trace, "record every iteration in the results");
+  command->add_flag("--all", options->all,
+                    "search the whole budget (as --select other than first) and add every "
+                    "distinct converged solution to each result as \"solutions\"");
   command->add_flag("--orthonormalize", options->orthonormalize,
                     "project target rotations onto SO(3) (SVD) instead of rejecting those off it");
   options->solver.add_to(*command, "seed of the restart generator (restart k uses its k-th seed)");
@@ -172,7 +213,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   command->footer(
       "Defaults: --tol-rot 1e-9, --tol-pos 1e-9 L (L: the robot's length scale), up to " +
       std::to_string(SolverOptions{}.max_restarts) +
-      " restarts, no time budget. Exit status 0 even when a target is not reached: "
+      " restarts, no time budget (--select other than first and --all: " +
+      std::to_string(static_cast<int>(kDefaultSearchBudgetMs)) +
+      " ms). Exit status 0 even when a target is not reached: "
       "each result has its status.");
   command->callback([options, &exit_code] { exit_code = run_solve(*options); });
 }

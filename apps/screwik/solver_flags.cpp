@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
@@ -64,6 +65,16 @@ void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help)
   command.add_option("--random-seed", random_seed, random_seed_help)
       ->check(unsigned_integer())
       ->capture_default_str();
+  std::ostringstream default_budget;
+  default_budget << kDefaultSearchBudgetMs;
+  command
+      .add_option("--select", select,
+                  "which converged solution: first (stop there), or the best of the distinct "
+                  "ones found within the budget (without --time-budget-ms: " +
+                      default_budget.str() +
+                      " ms) or the restarts: closest (to the seed), manipulability, condition")
+      ->check(CLI::IsMember({"first", "closest", "manipulability", "condition"}))
+      ->capture_default_str();
 }
 
 SolverOptions SolverFlags::options(double default_rot, std::optional<double> default_pos) const {
@@ -75,6 +86,7 @@ SolverOptions SolverFlags::options(double default_rot, std::optional<double> def
   options.lambda = lambda;
   options.max_restarts = max_restarts;
   options.random_seed = random_seed;
+  options.select = parse_selection(select).value_or(Selection::kFirst);
   return options;
 }
 

@@ -31,9 +31,10 @@ struct SolverFlags {
   std::vector<std::string> settings;
   int max_restarts = SolverOptions{}.max_restarts;
   std::uint64_t random_seed = SolverOptions{}.random_seed;
+  std::string select = to_string(SolverOptions{}.select);
 
   // Adds --tol-rot, --tol-pos, --max-iterations, --time-budget-ms, --lambda, --set,
-  // --max-restarts and --random-seed (`random_seed_help` says what else the seed drives).
+  // --max-restarts, --random-seed and --select (`random_seed_help` says what else the seed drives).
   void add_to(CLI::App& command, const std::string& random_seed_help);
 
   // The options of the solve, with `tol_rot` / `tol_pos` as given or else `default_rot` /
