@@ -32,12 +32,13 @@ struct SolverFlags {
   std::vector<std::string> settings;
   int max_restarts = SolverOptions{}.max_restarts;
   std::uint64_t random_seed = SolverOptions{}.random_seed;
+  std::string select = to_string(SolverOptions{}.select);
 
   // --tol-rot as given, or --tol-angle as the Err_R of that angle, or nullopt.
   std::optional<double> rotation_tolerance() const;
 
   // Adds --tol-rot, --tol-angle, --tol-pos, --max-iterations, --time-budget-ms, --lambda, --set,
-  // --max-restarts and --random-seed (`random_seed_help` says what else the seed drives).
+  // --max-restarts, --random-seed and --select (`random_seed_help` says what else the seed drives).
   void add_to(CLI::App& command, const std::string& random_seed_help);
 
   // The options of the solve, with `tol_rot` / `tol_pos` as given or else `default_rot` /

@@ -16,6 +16,7 @@
 #include "screwik/batch.hpp"
 #include "screwik/error.hpp"
 #include "screwik/objective.hpp"
+#include "screwik/pose_error.hpp"
 #include "screwik/registry.hpp"
 
 namespace screwik::python {
@@ -387,6 +388,9 @@ void bind_solver(py::module_& m) {
                     "'converged', 'iteration_limit', 'time_limit' or 'local_minimum'.")
       .def_readonly("converged", &Result::converged, "status == 'converged'.")
       .def_readonly("err_rot", &Result::err_rot, "Err_R of eq. 77 at q, by screwik's FK.")
+      .def_property_readonly(
+          "err_angle", [](const Result& r) { return rotation_angle(r.err_rot); },
+          "Err_R as the rotation angle in radians between the reached and the target rotation.")
       .def_readonly("err_pos", &Result::err_pos,
                     "Err_P of eq. 77 at q, in the robot's length unit.")
       .def_readonly("f", &Result::f, "The objective RErr + lambda * PErr at q.")

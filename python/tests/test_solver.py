@@ -68,6 +68,10 @@ def test_solve_reaches_targets_verified_by_fk(ur5, rng):
         err_rot, err_pos = pose_errors(ur5, result.q, target)
         np.testing.assert_allclose([result.err_rot, result.err_pos], [err_rot, err_pos],
                                    atol=1e-12)
+        # The angle between the rotations, from the rotation's trace, independently of Err_R.
+        relative = target[:3, :3].T @ ur5.fk(result.q)[:3, :3]
+        cos_angle = np.clip((np.trace(relative) - 1.0) / 2.0, -1.0, 1.0)
+        assert abs(result.err_angle - np.arccos(cos_angle)) <= 1e-7
 
 
 def test_targets_as_position_and_quaternion_are_the_same_pose(ur5, rng):
