@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <vector>
@@ -51,6 +52,7 @@ class UrdfChain {
                                  : "";
       fail("malformed XML" + at + ": " + document.ErrorDesc());
     }
+    reject_joint_cycles(document);
     // The console_bridge handler is process-wide: one parse at a time.
     static std::mutex parse_mutex;
     const std::lock_guard<std::mutex> lock(parse_mutex);
@@ -126,6 +128,73 @@ class UrdfChain {
 
  private:
   [[noreturn]] void fail(const std::string& what) const { throw ModelError(source_ + ": " + what); }
+
+  // urdfdom links every joint's child below its parent before it looks for the root, so on a
+  // cycle of joints (a → b → a) its links own each other and leak when it gives up. A cycle is
+  // rejected here, from the XML, before urdfdom sees the model.
+  struct JointEdge {
+    std::string joint, child;
+  };
+  using JointEdges = std::map<std::string, std::vector<JointEdge>>;  // by parent link
+  using Walk = std::vector<std::pair<std::string, std::size_t>>;     // link, next edge to follow
+
+  void reject_joint_cycles(const TiXmlDocument& document) const {
+    const TiXmlElement* robot = document.FirstChildElement("robot");
+    if (!robot) return;  // urdfdom says what is missing
+    JointEdges children;
+    for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+         j = j->NextSiblingElement("joint")) {
+      const TiXmlElement* parent = j->FirstChildElement("parent");
+      const TiXmlElement* child = j->FirstChildElement("child");
+      const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+      const char* child_link = child ? child->Attribute("link") : nullptr;
+      if (!parent_link || !child_link) continue;  // urdfdom names the joint
+      const char* name = j->Attribute("name");
+      children[parent_link].push_back({name ? name : "", child_link});
+    }
+    // Depth-first, without recursion (a chain may be long).
+    std::map<std::string, bool> done;  // true once every link below it has been visited
+    for (const auto& entry : children) {
+      const std::string& start = entry.first;
+      if (done[start]) continue;
+      Walk path{{start, 0}};
+      std::map<std::string, bool> on_path{{start, true}};
+      while (!path.empty()) {
+        auto& [link, next] = path.back();
+        const std::vector<JointEdge>& edges = children[link];
+        if (next == edges.size()) {
+          done[link] = true;
+          on_path[link] = false;
+          path.pop_back();
+          continue;
+        }
+        const JointEdge& edge = edges[next++];
+        if (on_path[edge.child]) fail(cycle_text(children, path, edge));
+        if (!done[edge.child]) {
+          path.emplace_back(edge.child, 0);
+          on_path[edge.child] = true;
+        }
+      }
+    }
+  }
+
+  // "link 'a' -> joint 'ab' -> link 'b' -> joint 'ba' -> link 'a'", where `closing` re-enters
+  // the walk `path`.
+  static std::string cycle_text(const JointEdges& children, const Walk& path,
+                                const JointEdge& closing) {
+    std::string text;
+    bool in_cycle = false;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const std::string& link = path[i].first;
+      in_cycle = in_cycle || link == closing.child;
+      if (!in_cycle) continue;
+      const JointEdge& taken =
+          i + 1 < path.size() ? children.at(link)[path[i].second - 1] : closing;
+      text += "link '" + link + "' -> joint '" + taken.joint + "' -> ";
+    }
+    return "the joints form a cycle (" + text + "link '" + closing.child +
+           "'): a URDF's links must form a tree";
+  }
 
   urdf::LinkConstSharedPtr link(const std::string& name, const char* role) const {
     urdf::LinkConstSharedPtr l = model_->getLink(name);

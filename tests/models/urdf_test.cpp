@@ -488,6 +488,29 @@ TEST(UrdfErrors, AmbiguousDefaultTipListsTheLeaves) {
   EXPECT_EQ(robot_from_urdf_text(xml, "", "c", "small.urdf").dof(), 1);
 }
 
+// urdfdom would link the cycle's links to each other and leak them; the loader rejects the cycle
+// first, naming its links and joints.
+TEST(UrdfErrors, JointCycleIsNamedAndRejected) {
+  const std::string two =
+      robot_xml(revolute("ab", "a", "b") + revolute("ba", "b", "a"), {"a", "b"});
+  EXPECT_THAT(urdf_error_of(two, "", ""),
+              AllOf(HasSubstr("small.urdf"), HasSubstr("cycle"),
+                    HasSubstr("link 'a' -> joint 'ab' -> link 'b' -> joint 'ba' -> link 'a'")));
+  // Below a root, from a link off the cycle; and a joint whose child is its own parent.
+  const std::string below =
+      robot_xml(revolute("j0", "a", "b") + revolute("j1", "b", "c") + revolute("j2", "c", "b"));
+  EXPECT_THAT(urdf_error_of(below, "a", "c"),
+              HasSubstr("link 'b' -> joint 'j1' -> link 'c' -> joint 'j2' -> link 'b'"));
+  EXPECT_THAT(
+      urdf_error_of(robot_xml(revolute("j0", "a", "b") + revolute("self", "b", "b")), "a", "b"),
+      HasSubstr("(link 'b' -> joint 'self' -> link 'b')"));
+  // A tree passes the check (j1 and j2 share no link twice on a path).
+  EXPECT_EQ(robot_from_urdf_text(robot_xml(revolute("j1", "a", "b") + revolute("j2", "b", "c")),
+                                 "a", "c", "small.urdf")
+                .dof(),
+            2);
+}
+
 // URDFs are often saved as .xml: load_robot recognises one by its content (XML), not its name.
 TEST(ShippedUrdf, AUrdfSavedUnderAnotherNameIsLoadedAsUrdf) {
   const std::filesystem::path copy =
