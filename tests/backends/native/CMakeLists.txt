@@ -26,3 +26,7 @@ add_executable(native_assertions_test assertions_test.cpp)
 target_link_libraries(native_assertions_test PRIVATE screwik_native_asserted GTest::gtest
   GTest::gtest_main)
 gtest_discover_tests(native_assertions_test DISCOVERY_TIMEOUT 60)
+
+# One robot shared by two threads (also the test of the TSan configuration,
+# scripts/sanitizer-build.sh tsan).
+screwik_add_test(native_threads_test SOURCES threads_test.cpp LIBS screwik::native)
