@@ -16,6 +16,7 @@ option(SCREWIK_WITH_URDF "Build URDF loading (urdfdom)" ON)
 option(SCREWIK_BUILD_APPS "Build the screwik command" ON)
 option(SCREWIK_BUILD_TESTS "Build the tests" ON)
 option(SCREWIK_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
+option(SCREWIK_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/ScrewikComponent.cmake)
@@ -31,6 +32,9 @@ endif()
 if(SCREWIK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SCREWIK_BUILD_TESTS OR SCREWIK_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The installed package: one export file per component (cmake/ScrewikComponent.cmake), loaded by
