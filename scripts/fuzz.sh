@@ -6,7 +6,7 @@
 # to all of them (model_json target_file urdf cli_parsers). New inputs go to BUILD_DIR/corpus/,
 # never into the repository; a finding (crash, leak, UB, uncaught exception, timeout) leaves its
 # input in BUILD_DIR/findings/ and makes this script fail. Extra libFuzzer flags:
-# FUZZ_FLAGS="-jobs=1 -workers=1".
+# FUZZ_FLAGS="-max_len=8192".
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-60}

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages that screwik builds, tests and plots with, using sudo when not
 # run as root. Does nothing when every package is already installed.
-#   bash scripts/setup.sh                  install what is missing
-#   bash scripts/setup.sh --print-packages print the package list (for .ci/run)
+#   bash scripts/setup.sh                             install what is missing
+#   bash scripts/setup.sh --print-packages            print the package list (for .ci/run)
+#   bash scripts/setup.sh --print-packages sanitizers the packages the sanitizer and fuzz builds
+#                                                     add (scripts/sanitizer-build.sh, fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -13,8 +15,19 @@ packages=(
   python3-matplotlib
 )
 
+# clang-14 with its sanitizer and libFuzzer runtimes (libclang-rt-14-dev); it builds against
+# libstdc++, so libc++ is not needed. ccache makes rebuilds of the sanitized trees quick.
+sanitizer_packages=(clang-14 libclang-rt-14-dev llvm-14 ccache)
+
 if [[ "${1:-}" == "--print-packages" ]]; then
-  echo "${packages[@]}"
+  case "${2:-}" in
+    "") echo "${packages[@]}" ;;
+    sanitizers) echo "${sanitizer_packages[@]}" ;;
+    *)
+      echo "scripts/setup.sh: unknown package list '$2' (sanitizers)" >&2
+      exit 2
+      ;;
+  esac
   exit 0
 fi
 

@@ -8,12 +8,16 @@ if(CMAKE_BUILD_TYPE)
 else()
   set(consumer_build_type Release)
 endif()
+# The consumers are built with this build's compiler and flags (e.g. the sanitizers').
+string(TOUPPER ${consumer_build_type} consumer_build_type_upper)
 set(common_arguments
   -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
   -DNATIVE_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/native_consumer
   -DGENERATOR=${CMAKE_GENERATOR}
   -DBUILD_TYPE=${consumer_build_type}
-  -DCXX_COMPILER=${CMAKE_CXX_COMPILER})
+  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+  "-DCXX_FLAGS_BUILD_TYPE=${CMAKE_CXX_FLAGS_${consumer_build_type_upper}}")
 add_test(NAME package_consumer_sees_every_built_backend
   COMMAND ${CMAKE_COMMAND} ${common_arguments}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}

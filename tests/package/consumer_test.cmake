@@ -5,6 +5,8 @@
 #    made unfindable: it must make lm and lm+niccd by name and solve, run from its own install.
 # With LIBRARY_SOURCE (and LIBRARY_OPTIONS), BUILD_DIR is first configured from that source and
 # built, e.g. as shared libraries; the installed libraries' RPATH is then checked too.
+# CXX_FLAGS and CXX_FLAGS_BUILD_TYPE (optional) are the compiler flags of every build here, e.g.
+# the sanitizers' (scripts/sanitizer-build.sh).
 foreach(var BUILD_DIR CONSUMER_SOURCE NATIVE_CONSUMER_SOURCE WORK_DIR GENERATOR BUILD_TYPE
             CXX_COMPILER EXPECTED_LIBRARIES)
   if(NOT DEFINED ${var})
@@ -33,16 +35,25 @@ function(expect_line text)
   endif()
 endfunction()
 
+string(TOUPPER ${BUILD_TYPE} build_type_upper)
+set(compiler_options -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
+if(DEFINED CXX_FLAGS)
+  list(APPEND compiler_options "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
+endif()
+if(DEFINED CXX_FLAGS_BUILD_TYPE)
+  list(APPEND compiler_options "-DCMAKE_CXX_FLAGS_${build_type_upper}=${CXX_FLAGS_BUILD_TYPE}")
+endif()
+
 file(REMOVE_RECURSE ${WORK_DIR})
 if(DEFINED LIBRARY_SOURCE)
   run("library configure" ${CMAKE_COMMAND} -S ${LIBRARY_SOURCE} -B ${BUILD_DIR} -G ${GENERATOR}
-      -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${LIBRARY_OPTIONS})
+      -DCMAKE_BUILD_TYPE=${BUILD_TYPE} ${compiler_options} ${LIBRARY_OPTIONS})
   run("library build" ${CMAKE_COMMAND} --build ${BUILD_DIR})
 endif()
 set(prefix ${WORK_DIR}/prefix)
 run("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-set(consumer_options -G ${GENERATOR} -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
-    -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_PREFIX_PATH=${prefix})
+set(consumer_options -G ${GENERATOR} -DCMAKE_BUILD_TYPE=${BUILD_TYPE} ${compiler_options}
+    -DCMAKE_PREFIX_PATH=${prefix})
 # The installed programs must find the libraries by RPATH alone.
 set(run_env ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH)
 
