@@ -17,6 +17,7 @@ option(SCREWIK_BUILD_APPS "Build the screwik command" ON)
 option(SCREWIK_BUILD_TESTS "Build the tests" ON)
 option(SCREWIK_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 option(SCREWIK_BUILD_PYTHON "Build the Python package (when pybind11 is found)" ON)
+option(SCREWIK_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/ScrewikComponent.cmake)
@@ -44,6 +45,9 @@ if(SCREWIK_BUILD_PYTHON)
     message(WARNING "pybind11 or the Python headers not found: the Python package is not built "
                     "(SCREWIK_BUILD_PYTHON=OFF to silence)")
   endif()
+endif()
+if(SCREWIK_BUILD_TESTS OR SCREWIK_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The installed package: one export file per component (cmake/ScrewikComponent.cmake), loaded by
