@@ -5,6 +5,7 @@ add_library(screwik_core
   src/robot.cpp
   src/workspace.cpp
   src/product_of_exponentials.cpp
+  src/goal.cpp
   src/objective.cpp
   src/backend.cpp
   src/registry.cpp

@@ -104,7 +104,7 @@ int run_solve(const SolveCommandOptions& options) {
   if (!options.pose.empty()) {
     const std::vector<double> values = parse_number_list(options.pose, "--pose");
     const AcceptedPose accepted = pose_from_position_quaternion(values, options.orthonormalize);
-    Target target{accepted.pose, std::nullopt};
+    Target target{accepted.pose, std::nullopt, std::nullopt};
     if (!options.seed.empty()) target.seed = parse_joint_values(options.seed, robot, "--seed");
     file.targets.push_back(std::move(target));
     if (options.orthonormalize) {

@@ -170,7 +170,7 @@ void SolveMonitor::record(int iteration, double f, const PoseError& error, StepK
 
 void SolveMonitor::finish(const Eigen::VectorXd& q, const RunEnd& end, Workspace& ws) {
   const Verification verification =
-      verify(objective_.robot(), objective_.target(), q, {tol_rot_, tol_pos_}, ws);
+      verify(objective_.robot(), objective_.goal(), q, {tol_rot_, tol_pos_}, ws);
   const PoseError& error = verification.error;
   result_.f = objective_.value(ws);
   result_.err_rot = error.rotation;
@@ -183,7 +183,9 @@ void SolveMonitor::finish(const Eigen::VectorXd& q, const RunEnd& end, Workspace
     result_.message = "solution outside the joint limits";
   } else if (end.status == SolveStatus::kConverged && !converged(error)) {
     result_.status = SolveStatus::kLocalMinimum;
-    result_.message = "backend claimed convergence but the pose error is above tolerance";
+    result_.message = "backend claimed convergence but the " +
+                      std::string(to_string(objective_.goal().kind())) +
+                      " error is above tolerance";
   }
   result_.elapsed_us = elapsed_us();
 }

@@ -32,7 +32,8 @@ std::vector<BackendRun> run_comparison(const Robot& robot, const std::vector<Tar
   Workspace check(robot);
   SolveResult result;
   for (std::size_t t = 0; t < targets.size(); ++t) {
-    const Objective objective(robot, targets[t].pose);
+    const Goal goal = targets[t].goal_to_reach();
+    const Objective objective(robot, goal);
     for (std::size_t b = 0; b < solvers.size(); ++b) {
       const Clock::time_point start = Clock::now();
       solvers[b].solve(objective, *targets[t].seed, options, *workspaces[b], result);
@@ -42,7 +43,7 @@ std::vector<BackendRun> run_comparison(const Robot& robot, const std::vector<Tar
       outcome.time_us = std::chrono::duration<double, std::micro>(end - start).count();
       outcome.iterations = result.iterations;
       outcome.restarts = result.restarts;
-      outcome.success = verify(robot, targets[t].pose, result.q, tolerance, check).reached();
+      outcome.success = verify(robot, goal, result.q, tolerance, check).reached();
       if (!outcome.success) {
         outcome.failure = result.converged() ? "rejected_by_fk" : to_string(result.status);
       }

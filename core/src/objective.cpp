@@ -39,15 +39,20 @@ void check_target_pose(const Eigen::Matrix4d& pose, double tolerance) {
   }
 }
 
-Objective::Objective(const Robot& robot, const Eigen::Matrix4d& target, double lambda)
-    : Objective(robot, target, lambda, 0) {
-  check_target_pose(target);
+Objective::Objective(const Robot& robot, const Goal& goal, double lambda)
+    : Objective(robot, goal, lambda, 0) {
   if (!(lambda > 0.0) || !std::isfinite(lambda)) {
     std::ostringstream out;
     out << "lambda must be a finite number > 0, got " << lambda;
     throw InputError(out.str());
   }
 }
+
+Objective::Objective(const Robot& robot, const Goal& goal)
+    : Objective(robot, goal, robot.default_lambda()) {}
+
+Objective::Objective(const Robot& robot, const Eigen::Matrix4d& target, double lambda)
+    : Objective(robot, Goal::pose(target), lambda) {}
 
 Objective::Objective(const Robot& robot, const Eigen::Matrix4d& target)
     : Objective(robot, target, robot.default_lambda()) {}
@@ -58,49 +63,81 @@ Objective::Objective(const Robot& robot, const Eigen::Isometry3d& target, double
 Objective::Objective(const Robot& robot, const Eigen::Isometry3d& target)
     : Objective(robot, target.matrix()) {}
 
-Objective::Objective(const Robot& robot, const Eigen::Matrix4d& target, double lambda, int)
-    : robot_(&robot), target_(target), lambda_(lambda) {}
+Objective::Objective(const Robot& robot, const Goal& goal, double lambda, int)
+    : robot_(&robot), goal_(goal), lambda_(lambda) {
+  switch (goal.kind()) {
+    case GoalKind::kPose:
+    case GoalKind::kOrientation:
+      rotation_selector_.setIdentity();
+      rotation_target_ = goal.rotation();
+      break;
+    case GoalKind::kPosition:
+      rotation_selector_.setZero();
+      rotation_target_.setZero();
+      break;
+    case GoalKind::kAxis:
+      rotation_selector_.setZero();
+      rotation_selector_.col(0) = goal.tool_axis();
+      rotation_target_.setZero();
+      rotation_target_.col(0) = goal.base_direction();
+      break;
+  }
+  rotation_coupling_ = rotation_selector_ * rotation_target_.transpose();
+  position_weight_ = goal.kind() == GoalKind::kPosition      ? 1.0
+                     : goal.kind() == GoalKind::kOrientation ? 0.0
+                                                             : lambda;
+}
 
 double Objective::rotation_error_sq(const Workspace& ws) const {
-  return (ws.pose.topLeftCorner<3, 3>() - target_.topLeftCorner<3, 3>()).squaredNorm();
+  switch (goal_.kind()) {
+    case GoalKind::kPose:
+    case GoalKind::kOrientation:
+      return (ws.pose.topLeftCorner<3, 3>() - goal_.pose().topLeftCorner<3, 3>()).squaredNorm();
+    case GoalKind::kPosition:
+      return 0.0;
+    case GoalKind::kAxis:
+      return (ws.pose.topLeftCorner<3, 3>() * goal_.tool_axis() - goal_.base_direction())
+          .squaredNorm();
+  }
+  return 0.0;
 }
 
 double Objective::position_error_sq(const Workspace& ws) const {
-  return (ws.pose.topRightCorner<3, 1>() - target_.topRightCorner<3, 1>()).squaredNorm();
+  if (goal_.kind() == GoalKind::kOrientation) return 0.0;
+  return (ws.pose.topRightCorner<3, 1>() - goal_.pose().topRightCorner<3, 1>()).squaredNorm();
 }
 
 double Objective::value(const Workspace& ws) const {
-  return rotation_error_sq(ws) + lambda_ * position_error_sq(ws);
+  return rotation_error_sq(ws) + position_weight_ * position_error_sq(ws);
 }
 
-PoseError Objective::pose_error(const Workspace& ws) const {
-  return screwik::pose_error(ws.pose, target_);
-}
+PoseError Objective::pose_error(const Workspace& ws) const { return goal_.error(ws.pose); }
 
-// With G = R R_eᵀ and a = ω'_i: ∂RErr/∂θ_i = 2 tr((R − R_e)ᵀ[a]R) = 4 a·vee(G). This form stays
-// accurate near the solution, where the trace form of eqs. 34–35 cancels to rounding noise.
+// With G = R C = R A Bᵀ and a = ω'_i: ∂‖RA − B‖²/∂θ_i = −2 tr(Bᵀ[a]RA) = −2 tr([a]G) =
+// 4 a·vee(G) (pose: G = R R_eᵀ). This form stays accurate near the solution, where the trace form
+// of eqs. 34–35 cancels to rounding noise.
 void Objective::gradient(const Workspace& ws, Eigen::Ref<Eigen::VectorXd> g, int first) const {
-  const Eigen::Matrix3d G =
-      ws.pose.topLeftCorner<3, 3>() * target_.topLeftCorner<3, 3>().transpose();
+  const Eigen::Matrix3d G = ws.pose.topLeftCorner<3, 3>() * rotation_coupling_;
   const Eigen::Vector3d skew_G = vee(G);
   const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
-  const Eigen::Vector3d e = p - target_.topRightCorner<3, 1>();
+  const Eigen::Vector3d e = p - goal_.pose().topRightCorner<3, 1>();
   for (Eigen::Index k = 0; k < g.size(); ++k) {
     const Vector6d& s = screw_of(ws, first + static_cast<int>(k));
-    g[k] = 4.0 * s.head<3>().dot(skew_G) + 2.0 * lambda_ * e.dot(point_velocity(s, p));
+    g[k] = 4.0 * s.head<3>().dot(skew_G) + 2.0 * position_weight_ * e.dot(point_velocity(s, p));
   }
 }
 
-// For i ≤ j, ∂²T/∂θ_i∂θ_j = [S'_i][S'_j]T (S' the space screws at Θ). With a = ω'_i, b = ω'_j:
-//   ∂²RErr = 2 tr((R − R_e)ᵀ[a][b]R) + 2 tr(([a]R)ᵀ[b]R) = 2(a·b) tr G − 2 aᵀGb,
+// For i ≤ j, ∂²T/∂θ_i∂θ_j = [S'_i][S'_j]T (S' the space screws at Θ). With a = ω'_i, b = ω'_j and
+// G = R A Bᵀ as in the gradient:
+//   ∂²‖RA − B‖² = −2 tr([a][b]G) = 2(a·b) tr G − 2 aᵀGb,
 //   ∂²PErr = 2(Ṗ_i·Ṗ_j + e·(a × Ṗ_j)),  Ṗ_k = ω'_k × P + v'_k,  e = P − P_e.
-// These are eqs. 41, 42 and 47, 48 written with the space screws instead of the per-joint frames.
+// For the pose these are eqs. 41, 42 and 47, 48 written with the space screws instead of the
+// per-joint frames.
 void Objective::hessian(const Workspace& ws, Eigen::Ref<Eigen::MatrixXd> H, int first) const {
-  const Eigen::Matrix3d G =
-      ws.pose.topLeftCorner<3, 3>() * target_.topLeftCorner<3, 3>().transpose();
+  const Eigen::Matrix3d G = ws.pose.topLeftCorner<3, 3>() * rotation_coupling_;
   const double trace_G = G.trace();
   const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
-  const Eigen::Vector3d e = p - target_.topRightCorner<3, 1>();
+  const Eigen::Vector3d e = p - goal_.pose().topRightCorner<3, 1>();
   const Eigen::Index m = H.rows();
   for (Eigen::Index j = 0; j < m; ++j) {
     const Vector6d& sj = screw_of(ws, first + static_cast<int>(j));
@@ -112,7 +149,7 @@ void Objective::hessian(const Workspace& ws, Eigen::Ref<Eigen::MatrixXd> H, int 
       const Eigen::Vector3d a = si.head<3>();
       const Eigen::Vector3d pi = point_velocity(si, p);
       const double h = 2.0 * a.dot(b) * trace_G - 2.0 * a.dot(Gb) +
-                       2.0 * lambda_ * (pi.dot(pj) + e.dot(a.cross(pj)));
+                       2.0 * position_weight_ * (pi.dot(pj) + e.dot(a.cross(pj)));
       H(i, j) = h;
       H(j, i) = h;
     }
@@ -120,21 +157,44 @@ void Objective::hessian(const Workspace& ws, Eigen::Ref<Eigen::MatrixXd> H, int 
 }
 
 void Objective::residual(const Workspace& ws, Vector12d& r) const {
-  const Eigen::Matrix3d D = ws.pose.topLeftCorner<3, 3>() - target_.topLeftCorner<3, 3>();
-  r.head<9>() = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(D.data());
-  r.tail<3>() =
-      std::sqrt(lambda_) * (ws.pose.topRightCorner<3, 1>() - target_.topRightCorner<3, 1>());
+  const Eigen::Matrix3d R = ws.pose.topLeftCorner<3, 3>();
+  switch (goal_.kind()) {
+    case GoalKind::kPose:
+    case GoalKind::kOrientation: {
+      const Eigen::Matrix3d D = R - goal_.pose().topLeftCorner<3, 3>();
+      r.head<9>() = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(D.data());
+      break;
+    }
+    case GoalKind::kPosition:
+      r.head<9>().setZero();
+      break;
+    case GoalKind::kAxis:
+      r.head<3>() = R * goal_.tool_axis() - goal_.base_direction();
+      r.segment<6>(3).setZero();
+      break;
+  }
+  r.tail<3>() = std::sqrt(position_weight_) *
+                (ws.pose.topRightCorner<3, 1>() - goal_.pose().topRightCorner<3, 1>());
 }
 
 void Objective::residual_jacobian(const Workspace& ws, Eigen::Ref<ResidualJacobian> J) const {
   const Eigen::Matrix3d R = ws.pose.topLeftCorner<3, 3>();
   const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
-  const double sqrt_lambda = std::sqrt(lambda_);
+  const Eigen::Vector3d tool_axis = R * goal_.tool_axis();
+  const double sqrt_weight = std::sqrt(position_weight_);
+  const GoalKind kind = goal_.kind();
   for (int i = 0; i < ws.dof(); ++i) {
     const Vector6d& s = screw_of(ws, i);
     const Eigen::Vector3d w = s.head<3>();
-    for (int c = 0; c < 3; ++c) J.block<3, 1>(3 * c, i) = w.cross(R.col(c));  // vec([ω']R)
-    J.block<3, 1>(9, i) = sqrt_lambda * point_velocity(s, p);
+    if (kind == GoalKind::kPose || kind == GoalKind::kOrientation) {
+      for (int c = 0; c < 3; ++c) J.block<3, 1>(3 * c, i) = w.cross(R.col(c));  // vec([ω']R)
+    } else if (kind == GoalKind::kAxis) {
+      J.block<3, 1>(0, i) = w.cross(tool_axis);
+      J.block<6, 1>(3, i).setZero();
+    } else {
+      J.block<9, 1>(0, i).setZero();
+    }
+    J.block<3, 1>(9, i) = sqrt_weight * point_velocity(s, p);
   }
 }
 

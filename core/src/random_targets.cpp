@@ -24,7 +24,8 @@ std::vector<Target> random_targets(const Robot& robot, int count, std::uint64_t 
   targets.reserve(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
     const Eigen::VectorXd goal = sampler.sample(robot);
-    targets.push_back({forward_kinematics(robot, goal, ws), initial_guess(robot, sampler, guess)});
+    targets.push_back(
+        {forward_kinematics(robot, goal, ws), initial_guess(robot, sampler, guess), std::nullopt});
   }
   return targets;
 }

@@ -5,9 +5,12 @@
 #include "screwik/product_of_exponentials.hpp"
 
 namespace screwik {
+namespace {
 
-Verification verify(const Robot& robot, const Eigen::Matrix4d& target, const Eigen::VectorXd& q,
-                    const PoseTolerance& tolerance, Workspace& ws) {
+// `measure` maps FK(q) to the errors compared with the tolerance.
+template <class Measure>
+Verification verify_by(const Robot& robot, const Eigen::VectorXd& q, const PoseTolerance& tolerance,
+                       Workspace& ws, Measure&& measure) {
   Verification verification;
   if (q.size() != robot.dof()) {
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -15,16 +18,36 @@ Verification verify(const Robot& robot, const Eigen::Matrix4d& target, const Eig
     return verification;
   }
   verification.within_limits = robot.within_limits(q);
-  verification.error = pose_error(forward_kinematics(robot, q, ws), target);
+  verification.error = measure(forward_kinematics(robot, q, ws));
   verification.within_tolerance =
       verification.error.rotation <= tolerance.rot && verification.error.position <= tolerance.pos;
   return verification;
+}
+
+}  // namespace
+
+Verification verify(const Robot& robot, const Eigen::Matrix4d& target, const Eigen::VectorXd& q,
+                    const PoseTolerance& tolerance, Workspace& ws) {
+  return verify_by(robot, q, tolerance, ws,
+                   [&](const Eigen::Matrix4d& pose) { return pose_error(pose, target); });
 }
 
 Verification verify(const Robot& robot, const Eigen::Matrix4d& target, const Eigen::VectorXd& q,
                     const PoseTolerance& tolerance) {
   Workspace ws(robot);
   return verify(robot, target, q, tolerance, ws);
+}
+
+Verification verify(const Robot& robot, const Goal& goal, const Eigen::VectorXd& q,
+                    const PoseTolerance& tolerance, Workspace& ws) {
+  return verify_by(robot, q, tolerance, ws,
+                   [&](const Eigen::Matrix4d& pose) { return goal.error(pose); });
+}
+
+Verification verify(const Robot& robot, const Goal& goal, const Eigen::VectorXd& q,
+                    const PoseTolerance& tolerance) {
+  Workspace ws(robot);
+  return verify(robot, goal, q, tolerance, ws);
 }
 
 }  // namespace screwik

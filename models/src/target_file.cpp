@@ -118,7 +118,7 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
       file.largest_projection = accepted.projection_distance;
       file.largest_projection_target = static_cast<int>(i);
     }
-    Target target{accepted.pose, std::nullopt};
+    Target target{accepted.pose, std::nullopt, std::nullopt};
     if (t.contains("seed")) target.seed = parse_seed(t["seed"], robot, where + ": 'seed'");
     file.targets.push_back(std::move(target));
   }

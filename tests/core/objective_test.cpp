@@ -45,8 +45,13 @@ struct FiniteDifferenceErrors {
   double residual_jacobian = 0.0;
 };
 
-// Checks gradient, Hessian and residual Jacobian at `samples` random configurations and targets.
-FiniteDifferenceErrors check_derivatives(const Robot& robot, std::mt19937_64& rng, int samples) {
+constexpr GoalKind kGoalKinds[] = {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation,
+                                   GoalKind::kAxis};
+
+// Checks gradient, Hessian and residual Jacobian at `samples` random configurations and goals of
+// `kind`.
+FiniteDifferenceErrors check_derivatives(const Robot& robot, std::mt19937_64& rng, int samples,
+                                         GoalKind kind = GoalKind::kPose) {
   const int n = robot.dof();
   Workspace ws(robot);
   Workspace probe(robot);
@@ -55,7 +60,7 @@ FiniteDifferenceErrors check_derivatives(const Robot& robot, std::mt19937_64& rn
   ResidualJacobian J(12, n), J_fd(12, n);
   FiniteDifferenceErrors worst;
   for (int sample = 0; sample < samples; ++sample) {
-    const Objective objective(robot, test::random_target(robot, rng, sample));
+    const Objective objective(robot, test::random_goal(kind, robot, rng, sample));
     const Eigen::VectorXd q = test::random_configuration(robot, rng);
     const auto value = [&](const Eigen::VectorXd& x) { return objective.value(x, probe); };
     const auto gradient = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
@@ -82,9 +87,12 @@ FiniteDifferenceErrors check_derivatives(const Robot& robot, std::mt19937_64& rn
     const double gradient_error = (g - g_fd).norm() / std::max(1.0, g.norm());
     const double hessian_error = (H - H_fd).norm() / std::max(1.0, H.norm());
     const double jacobian_error = (J - J_fd).norm() / std::max(1.0, J.norm());
-    EXPECT_LE(gradient_error, kTolerance) << robot.name() << " q = " << q.transpose();
-    EXPECT_LE(hessian_error, kTolerance) << robot.name() << " q = " << q.transpose();
-    EXPECT_LE(jacobian_error, kTolerance) << robot.name() << " q = " << q.transpose();
+    const char* goal = to_string(kind);
+    EXPECT_LE(gradient_error, kTolerance)
+        << robot.name() << " " << goal << " q = " << q.transpose();
+    EXPECT_LE(hessian_error, kTolerance) << robot.name() << " " << goal << " q = " << q.transpose();
+    EXPECT_LE(jacobian_error, kTolerance)
+        << robot.name() << " " << goal << " q = " << q.transpose();
     EXPECT_EQ(H, H.transpose()) << robot.name();
     worst.gradient = std::max(worst.gradient, gradient_error);
     worst.hessian = std::max(worst.hessian, hessian_error);
@@ -107,6 +115,17 @@ TEST(Objective, DerivativesMatchFiniteDifferencesOnThePaperRobots) {
   }
 }
 
+// Position-only, orientation-only and axis goals on the paper's revolute (3r, ur5, wam7r),
+// prismatic (3p) and mixed (scara, stanford) robots.
+TEST(Objective, DerivativesOfEveryGoalMatchFiniteDifferencesOnThePaperRobots) {
+  std::mt19937_64 rng(43);
+  for (const GoalKind kind : kGoalKinds) {
+    for (const std::string& name : builtin_robot_names()) {
+      record(name + "_" + to_string(kind), check_derivatives(builtin_robot(name), rng, 200, kind));
+    }
+  }
+}
+
 // Chains of 2–8 joints mixing revolute and prismatic ones, with consecutive parallel revolute and
 // consecutive non-perpendicular prismatic joints (random_chain).
 TEST(Objective, DerivativesMatchFiniteDifferencesOnRandomChains) {
@@ -125,7 +144,13 @@ TEST(Objective, DerivativesMatchFiniteDifferencesOnRandomChains) {
       consecutive_prismatic +=
           j.is_prismatic() && previous.is_prismatic() && std::abs(j.v.dot(previous.v)) > 1e-3;
     }
-    const FiniteDifferenceErrors e = check_derivatives(robot, rng, 4);
+    FiniteDifferenceErrors e;
+    for (const GoalKind kind : kGoalKinds) {
+      const FiniteDifferenceErrors k = check_derivatives(robot, rng, 4, kind);
+      e.gradient = std::max(e.gradient, k.gradient);
+      e.hessian = std::max(e.hessian, k.hessian);
+      e.residual_jacobian = std::max(e.residual_jacobian, k.residual_jacobian);
+    }
     worst.gradient = std::max(worst.gradient, e.gradient);
     worst.hessian = std::max(worst.hessian, e.hessian);
     worst.residual_jacobian = std::max(worst.residual_jacobian, e.residual_jacobian);

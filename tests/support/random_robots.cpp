@@ -86,4 +86,23 @@ Eigen::Matrix4d random_target(const Robot& robot, std::mt19937_64& rng, int samp
   return target;
 }
 
+Eigen::Vector3d random_unit_vector(std::mt19937_64& rng) {
+  std::normal_distribution<double> normal;
+  Eigen::Vector3d v;
+  do {
+    v = Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+  } while (v.norm() < 1e-6);
+  return v.normalized();
+}
+
+Goal random_goal(GoalKind kind, const Robot& robot, std::mt19937_64& rng, int sample) {
+  const Eigen::Matrix4d target = random_target(robot, rng, sample);
+  if (kind != GoalKind::kAxis) return Goal::met_by(kind, target);
+  const Eigen::Vector3d axis = random_unit_vector(rng);
+  const Eigen::Vector3d direction = sample % 2 == 0
+                                        ? Eigen::Vector3d(target.topLeftCorner<3, 3>() * axis)
+                                        : random_unit_vector(rng);
+  return Goal::axis(target.topRightCorner<3, 1>(), axis, direction.normalized());
+}
+
 }  // namespace screwik::test

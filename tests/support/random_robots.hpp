@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <random>
 
+#include "screwik/goal.hpp"
 #include "screwik/robot.hpp"
 
 namespace screwik::test {
@@ -31,6 +32,12 @@ Eigen::VectorXd random_configuration(const Robot& robot, std::mt19937_64& rng);
 // that both small and large residuals are covered.
 Eigen::Matrix4d random_target(const Robot& robot, std::mt19937_64& rng, int sample);
 
+// A goal of `kind` from random_target(robot, rng, sample): its pose, position or rotation; an axis
+// goal takes a random unit tool axis a and, for a reachable target, the direction R a it has
+// there, else a random unit direction.
+Goal random_goal(GoalKind kind, const Robot& robot, std::mt19937_64& rng, int sample);
+// A unit vector uniform on the sphere.
+Eigen::Vector3d random_unit_vector(std::mt19937_64& rng);
 // A random rotation (uniform on SO(3)).
 Eigen::Matrix3d random_rotation(std::mt19937_64& rng);
 

@@ -26,7 +26,8 @@ double minimize_revolute(const JointCoefficients& c, const Joint& joint, double 
   return f(joint.lower) <= f(joint.upper) ? joint.lower : joint.upper;
 }
 
-double minimize_prismatic(const JointCoefficients& c, const Joint& joint) {
+double minimize_prismatic(const JointCoefficients& c, const Joint& joint, double current) {
+  if (c.r3 == 0.0) return current;  // f does not depend on the joint (an orientation goal)
   const double best = -c.r4 / c.r3;
   return joint.has_limits ? std::clamp(best, joint.lower, joint.upper) : best;
 }
@@ -43,7 +44,8 @@ void coordinate_sweep(const Objective& objective, Eigen::Ref<Eigen::VectorXd> q,
     const Joint& joint = robot.joint(j);
     const JointFrame frame = joint_frame(objective, prefix, suffix[static_cast<std::size_t>(j)]);
     const JointCoefficients c = joint_coefficients(objective, j, frame);
-    q[j] = joint.is_revolute() ? minimize_revolute(c, joint, q[j]) : minimize_prismatic(c, joint);
+    q[j] = joint.is_revolute() ? minimize_revolute(c, joint, q[j])
+                               : minimize_prismatic(c, joint, q[j]);
     if (joint.is_continuous()) q[j] = wrap_angle(q[j]);
     prefix = prefix * exp_se3(joint.screw(), q[j]);
   }

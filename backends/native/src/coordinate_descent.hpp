@@ -16,8 +16,9 @@ namespace screwik::native {
 double minimize_revolute(const JointCoefficients& c, const Joint& joint, double current);
 
 // The minimiser θ = −r4/r3 = (P_t − P_a)ᵀv along a prismatic joint (eq. 54 corrected,
-// docs/errata.md 2), clamped into the limits (exact: f is quadratic in θ).
-double minimize_prismatic(const JointCoefficients& c, const Joint& joint);
+// docs/errata.md 2), clamped into the limits (exact: f is quadratic in θ). Keeps `current` when
+// f does not depend on the joint (r3 = 0: an orientation goal).
+double minimize_prismatic(const JointCoefficients& c, const Joint& joint, double current);
 
 // Updates joints [first, first + count) of q one after the other, each to its one-joint minimiser
 // with every other joint fixed at its latest value (eq. 55 / eq. 54; inside a group this is

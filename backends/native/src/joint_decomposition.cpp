@@ -18,20 +18,27 @@ void compute_suffixes(const Robot& robot, const Workspace& ws,
 
 JointFrame joint_frame(const Objective& objective, const Eigen::Matrix4d& prefix,
                        const Eigen::Matrix4d& suffix) {
-  // Eqs. 29–32: (R_t, P_t) is the target seen from the joint's own frame, prefix⁻¹ E.
+  // Eqs. 29–32: (R_t, P_t) is the target seen from the joint's own frame, prefix⁻¹ E. Another goal
+  // puts its A and B (objective.hpp) in place of the rotations: R_a A and prefix⁻¹ B.
   const Eigen::Matrix4d& target = objective.target();
   const Eigen::Matrix3d Rp_t = prefix.topLeftCorner<3, 3>().transpose();
   JointFrame frame;
-  frame.R_a = suffix.topLeftCorner<3, 3>();
+  const GoalKind kind = objective.goal().kind();
+  if (kind == GoalKind::kPose || kind == GoalKind::kOrientation) {
+    frame.R_a = suffix.topLeftCorner<3, 3>();
+    frame.R_t.noalias() = Rp_t * target.topLeftCorner<3, 3>();
+  } else {
+    frame.R_a.noalias() = suffix.topLeftCorner<3, 3>() * objective.rotation_selector();
+    frame.R_t.noalias() = Rp_t * objective.rotation_target();
+  }
   frame.P_a = suffix.topRightCorner<3, 1>();
-  frame.R_t.noalias() = Rp_t * target.topLeftCorner<3, 3>();
   frame.P_t.noalias() = Rp_t * (target.topRightCorner<3, 1>() - prefix.topRightCorner<3, 1>());
   return frame;
 }
 
 JointCoefficients joint_coefficients(const Objective& objective, int joint, const JointFrame& f) {
   const Joint& j = objective.robot().joint(joint);
-  const double l2 = 2.0 * objective.lambda();
+  const double l2 = 2.0 * objective.position_weight();
   JointCoefficients c;
   if (j.is_prismatic()) {
     // Eqs. 36–37 with Ω = 0, and λ restored on θ.
@@ -55,7 +62,7 @@ double joint_value(const Objective& objective, int joint, const JointFrame& f, d
   const Eigen::Matrix4d E = exp_se3(objective.robot().joint(joint).screw(), theta);
   const Eigen::Matrix3d R = E.topLeftCorner<3, 3>();
   return (R * f.R_a - f.R_t).squaredNorm() +
-         objective.lambda() * (R * f.P_a + E.topRightCorner<3, 1>() - f.P_t).squaredNorm();
+         objective.position_weight() * (R * f.P_a + E.topRightCorner<3, 1>() - f.P_t).squaredNorm();
 }
 
 }  // namespace screwik::native

@@ -1,6 +1,9 @@
 // The objective seen from one joint with every other joint fixed (paper eqs. 28–37), on which
 // the coordinate-descent updates of ccd, iccd and niccd stand:
 //     f(θ_i) = ‖R_i(θ_i) R_a − R_t‖² + λ‖R_i(θ_i) P_a + P_i(θ_i) − P_t‖²   (eq. 28).
+// Every goal keeps this form (objective.hpp: f = ‖R A − B‖² + w‖P − P_e‖²), with R_a A and
+// prefix⁻¹ B in place of R_a and R_t (for an axis goal, matrices whose first column alone is not
+// zero) and w in place of λ; so the coefficients of eqs. 34–37 hold for each, unchanged.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,7 +22,8 @@ struct JointFrame {
 
 // ∂f/∂θ_i = r1 cos θ_i − r2 sin θ_i + r3 θ_i + r4 (eq. 33), with r1…r4 of eqs. 34–37.
 // Revolute joints have r3 = r4 = 0; prismatic joints r1 = r2 = 0 and r3 = 2λ|v|² (eq. 36 with λ
-// restored on θ: the printed r3 lacks it; see docs/errata.md).
+// restored on θ: the printed r3 lacks it; see docs/errata.md), which is 0 under an orientation
+// goal: the joint does not move the tool's rotation.
 struct JointCoefficients {
   double r1 = 0.0, r2 = 0.0, r3 = 0.0, r4 = 0.0;
 };

@@ -3,13 +3,23 @@
 // with its analytic gradient and Hessian, the residual vector r = (vec(R − R_e), √λ(P − P_e))
 // (f = ‖r‖²) and its Jacobian for least-squares backends.
 //
-// An Objective is a robot plus a target pose plus λ: cheap to build, immutable, shareable. Every
+// Beside it, the other goals of goal.hpp, each f = ‖r‖² over the same 12-row residual with the
+// rows it does not constrain zero:
+//   position:    f = ‖P − P_e‖²,                 r = (0₉, P − P_e)            (λ has no role);
+//   orientation: f = ‖R − R_e‖_F²,               r = (vec(R − R_e), 0₃);
+//   axis:        f = ‖R a − d‖² + λ‖P − P_e‖²,   r = (R a − d, 0₆, √λ(P − P_e)).
+// Each is f = ‖R A − B‖_F² + w‖P − P_e‖² with constant A, B (pose: I, R_e; position: 0, 0;
+// orientation: I, R_e; axis: [a 0 0], [d 0 0]) and w (λ, 1, 0, λ), so that one gradient and one
+// Hessian, written with C = A Bᵀ, serve every goal.
+//
+// An Objective is a robot plus a goal plus λ: cheap to build, immutable, shareable. Every
 // evaluation writes only into the caller's Workspace and allocates nothing.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "screwik/goal.hpp"
 #include "screwik/pose_error.hpp"
 #include "screwik/robot.hpp"
 #include "screwik/workspace.hpp"
@@ -30,23 +40,35 @@ class Objective {
   // poses.
   Objective(const Robot& robot, const Eigen::Isometry3d& target, double lambda);
   Objective(const Robot& robot, const Eigen::Isometry3d& target);
+  // Any goal (a pose goal is the objective above). Throws InputError when λ is not > 0.
+  Objective(const Robot& robot, const Goal& goal, double lambda);
+  Objective(const Robot& robot, const Goal& goal);
   // An Objective refers to its robot: it cannot be built from a temporary one.
   Objective(const Robot&& robot, const Eigen::Matrix4d& target, double lambda) = delete;
   Objective(const Robot&& robot, const Eigen::Matrix4d& target) = delete;
   Objective(const Robot&& robot, const Eigen::Isometry3d& target, double lambda) = delete;
   Objective(const Robot&& robot, const Eigen::Isometry3d& target) = delete;
+  Objective(const Robot&& robot, const Goal& goal, double lambda) = delete;
+  Objective(const Robot&& robot, const Goal& goal) = delete;
 
   const Robot& robot() const { return *robot_; }
-  const Eigen::Matrix4d& target() const { return target_; }
+  const Goal& goal() const { return goal_; }
+  // The goal's pose (Goal::pose(): identity rotation or zero position where it has none).
+  const Eigen::Matrix4d& target() const { return goal_.pose(); }
   double lambda() const { return lambda_; }
-  // The same robot and target with another λ (NICCD's λ-rescaling, Algorithm 2 lines 24–30).
-  Objective with_lambda(double lambda) const { return Objective(*robot_, target_, lambda, 0); }
+  // w above: the weight of ‖P − P_e‖² in f.
+  double position_weight() const { return position_weight_; }
+  // The same robot and goal with another λ (NICCD's λ-rescaling, Algorithm 2 lines 24–30).
+  Objective with_lambda(double lambda) const { return Objective(*robot_, goal_, lambda, 0); }
+  // A and B above, in the frame of the base.
+  const Eigen::Matrix3d& rotation_selector() const { return rotation_selector_; }
+  const Eigen::Matrix3d& rotation_target() const { return rotation_target_; }
 
   // --- Evaluated from a workspace on which forward_kinematics(robot, Θ, ws) has run. ---
   double value(const Workspace& ws) const;
-  double rotation_error_sq(const Workspace& ws) const;  // RErr
-  double position_error_sq(const Workspace& ws) const;  // PErr
-  PoseError pose_error(const Workspace& ws) const;      // eq. 77
+  double rotation_error_sq(const Workspace& ws) const;  // RErr = ‖R A − B‖_F² (pose: eq. 22)
+  double position_error_sq(const Workspace& ws) const;  // PErr = ‖P − P_e‖² (0 for orientation)
+  PoseError pose_error(const Workspace& ws) const;      // the goal's measures (pose: eq. 77)
   // ∂f/∂θ_i for i in [first, first + g.size()).
   void gradient(const Workspace& ws, Eigen::Ref<Eigen::VectorXd> g, int first = 0) const;
   // ∂²f/∂θ_i∂θ_j for i, j in [first, first + H.rows()).
@@ -63,11 +85,14 @@ class Objective {
   PoseError pose_error(const Eigen::Ref<const Eigen::VectorXd>& q, Workspace& ws) const;
 
  private:
-  Objective(const Robot& robot, const Eigen::Matrix4d& target, double lambda, int /*unchecked*/);
+  Objective(const Robot& robot, const Goal& goal, double lambda, int /*unchecked*/);
 
   const Robot* robot_;
-  Eigen::Matrix4d target_;
+  Goal goal_;
   double lambda_;
+  double position_weight_;
+  Eigen::Matrix3d rotation_selector_, rotation_target_;
+  Eigen::Matrix3d rotation_coupling_;  // C = A Bᵀ
 };
 
 // λ of paper eq. 75, λ = max RErr / max PErr = 8 / max PErr, with max PErr the squared diameter

@@ -5,13 +5,15 @@
 
 #include <Eigen/Core>
 
+#include "screwik/goal.hpp"
 #include "screwik/pose_error.hpp"
 #include "screwik/robot.hpp"
 #include "screwik/workspace.hpp"
 
 namespace screwik {
 
-// Bounds on the eq-77 errors: Err_R ≤ rot and Err_P ≤ pos (model length units).
+// Bounds on the eq-77 errors, or a goal's own measures (Goal::error): Err_R ≤ rot and
+// Err_P ≤ pos (model length units).
 struct PoseTolerance {
   double rot = 0.0;
   double pos = 0.0;
@@ -31,6 +33,11 @@ Verification verify(const Robot& robot, const Eigen::Matrix4d& target, const Eig
                     const PoseTolerance& tolerance, Workspace& ws);
 // Convenience form with its own workspace.
 Verification verify(const Robot& robot, const Eigen::Matrix4d& target, const Eigen::VectorXd& q,
+                    const PoseTolerance& tolerance);
+// The same against any goal, by the goal's own measures (a pose goal: the forms above).
+Verification verify(const Robot& robot, const Goal& goal, const Eigen::VectorXd& q,
+                    const PoseTolerance& tolerance, Workspace& ws);
+Verification verify(const Robot& robot, const Goal& goal, const Eigen::VectorXd& q,
                     const PoseTolerance& tolerance);
 
 }  // namespace screwik

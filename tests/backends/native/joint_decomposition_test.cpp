@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "coordinate_descent.hpp"
 #include "core/finite_differences.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/product_of_exponentials.hpp"
@@ -88,6 +89,60 @@ TEST(JointDecomposition, JointDecompositionReproducesValueAndGradient) {
       }
     }
   }
+}
+
+// Every goal (position, orientation, axis) keeps the one-joint form: eq. 28 with the goal's A, B
+// and weight equals the general objective with joint i moved anywhere, and eq. 33 its gradient.
+TEST(JointDecomposition, EveryGoalKeepsTheOneJointFormOfTheGeneralObjective) {
+  std::mt19937_64 rng(146);
+  int prismatic_orientation = 0;
+  for (const Robot& robot : paper_and_random_robots(30, 147)) {
+    Workspace ws(robot), probe(robot);
+    std::vector<Eigen::Matrix4d> suffix(static_cast<std::size_t>(robot.dof()));
+    Eigen::VectorXd g(robot.dof());
+    for (const GoalKind kind : {GoalKind::kPosition, GoalKind::kOrientation, GoalKind::kAxis}) {
+      for (int sample = 0; sample < 6; ++sample) {
+        const Objective objective(robot, test::random_goal(kind, robot, rng, sample));
+        const Eigen::VectorXd q = test::random_configuration(robot, rng);
+        const double f = objective.value_and_gradient(q, ws, g);
+        compute_suffixes(robot, ws, suffix);
+        for (int i = 0; i < robot.dof(); ++i) {
+          const std::size_t k = static_cast<std::size_t>(i);
+          const JointFrame frame = joint_frame(objective, ws.prefix[k], suffix[k]);
+          const JointCoefficients c = joint_coefficients(objective, i, frame);
+          const double scale =
+              std::abs(c.r1) + std::abs(c.r2) + std::abs(c.r3 * q[i]) + std::abs(c.r4);
+          // Rounding scales with the terms that cancel: the coefficients and f itself (a
+          // position goal's f is in squared length units, ~1e6 for a robot in mm).
+          EXPECT_NEAR(eq33(c, q[i]), g[i], 1e-10 * std::max({1.0, scale, f, g.norm()}))
+              << robot.name() << " " << to_string(kind) << " joint " << i + 1;
+          for (const double offset : {0.0, 0.7, -2.1, 3.0}) {
+            const double step =
+                robot.joint(i).is_revolute() ? offset : offset * 0.1 * robot.length_scale();
+            Eigen::VectorXd moved = q;
+            moved[i] += step;
+            const double expected = objective.value(moved, probe);
+            EXPECT_NEAR(joint_value(objective, i, frame, moved[i]), expected,
+                        1e-11 * std::max(1.0, expected))
+                << robot.name() << " " << to_string(kind) << " joint " << i + 1;
+          }
+          if (robot.joint(i).is_prismatic()) {
+            EXPECT_EQ(c.r1, 0.0);
+            EXPECT_EQ(c.r2, 0.0);
+            EXPECT_NEAR(c.r3, 2.0 * objective.position_weight(),
+                        1e-15 * objective.position_weight());
+            if (kind == GoalKind::kOrientation) {
+              ++prismatic_orientation;
+              EXPECT_EQ(c.r3, 0.0);
+              EXPECT_EQ(c.r4, 0.0);
+              EXPECT_EQ(minimize_prismatic(c, robot.joint(i), q[i]), q[i]);
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(prismatic_orientation, 20);
 }
 
 // Eq. 55: along a revolute joint f = C + r1 sin θ + r2 cos θ, minimised at atan2(−r1, −r2), where
