@@ -3,6 +3,7 @@
 // left out. (The paper's nr, ccd, iccd and niccd have their own tests in tests/backends/native.)
 #include "support/backend_conformance.hpp"
 
+#include <string>
 #include <vector>
 
 namespace screwik::conformance {
@@ -60,6 +61,63 @@ INSTANTIATE_TEST_SUITE_P(Builtin, JointLimitsTest,
                              {"nlopt-slsqp", "ur5-limited", 1000, 2},
                              {"nlopt-tnewton", "ur5-limited", 1000, 2},
                              {"kdl-nr-jl", "ur5-limited", 300, 8},
+                         })));
+
+// The least successes of 20 expected of a goal case: all of them, but for the pure coordinate
+// descents on the full pose, where 20 restarts of 1,000 sweeps do not always reach 1e-5 (observed:
+// ccd 15 on ur5, 12 on stanford; iccd 16, 12), and KDL's LMA on the stanford pose (19); those
+// bounds are the observed counts minus 3.
+int min_goal_successes(const std::string& backend, GoalKind goal, const std::string& robot) {
+  if (goal != GoalKind::kPose) return 20;
+  if (backend == "ccd") return robot == "ur5" ? 12 : 9;
+  if (backend == "iccd") return robot == "ur5" ? 13 : 9;
+  if (backend == "kdl-lma" && robot == "stanford") return 16;
+  return 20;
+}
+
+// Every goal kind through every backend that claims it, on a revolute (ur5) and a mixed (stanford)
+// robot.
+std::vector<GoalCase> goal_cases() {
+  struct Claim {
+    const char* backend;
+    int max_iterations;
+    std::vector<GoalKind> goals;
+  };
+  const std::vector<GoalKind> every = {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation,
+                                       GoalKind::kAxis};
+  const std::vector<Claim> claims = {
+      {"lm", 100, every},
+      {"nr", 100, every},
+      {"ccd", 1000, every},
+      {"iccd", 1000, every},
+      {"niccd", 200, every},
+      {"ceres-lm", 200, every},
+      {"ceres-dogleg", 200, every},
+      {"nlopt-lbfgs", 1000, every},
+      {"nlopt-slsqp", 1000, every},
+      {"nlopt-tnewton", 1000, every},
+      {"kdl-lma", 300, {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation}},
+      {"kdl-nr-jl", 300, {GoalKind::kPose}}};
+  std::vector<GoalCase> cases;
+  for (const Claim& claim : claims) {
+    for (const GoalKind goal : claim.goals) {
+      for (const char* robot : {"ur5", "stanford"}) {
+        cases.push_back({claim.backend, goal, robot, claim.max_iterations,
+                         min_goal_successes(claim.backend, goal, robot)});
+      }
+    }
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Builtin, GoalsTest, ::testing::ValuesIn(registered(goal_cases())));
+
+INSTANTIATE_TEST_SUITE_P(Builtin, UnsupportedGoalTest,
+                         ::testing::ValuesIn(registered<UnsupportedGoalCase>({
+                             {"kdl-lma", GoalKind::kAxis},
+                             {"kdl-nr-jl", GoalKind::kPosition},
+                             {"kdl-nr-jl", GoalKind::kOrientation},
+                             {"kdl-nr-jl", GoalKind::kAxis},
                          })));
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include "screwik/error.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/product_of_exponentials.hpp"
+#include "screwik/solver.hpp"
+#include "screwik/verification.hpp"
 #include "support/paper_reference.hpp"
 #include "support/random_robots.hpp"
 #include "support/solve_checks.hpp"
@@ -295,12 +297,56 @@ TEST_P(JointLimitsTest, KeepsEveryIterateWithinJointLimits) {
   EXPECT_GE(successes, c.min_successes);
 }
 
+TEST_P(GoalsTest, ReachesRandomGoalsOfItsKindJudgedByTheGoalsOwnTest) {
+  const GoalCase& c = GetParam();
+  const Robot robot = builtin_robot(c.robot);
+  const Solver solver = make_solver(c.backend);
+  auto workspace = solver.make_workspace(robot);
+  SolverOptions options;
+  options.tol_rot = 1e-5;
+  options.tol_pos = 0.01;
+  options.max_iterations = c.max_iterations;
+  options.max_restarts = 20;
+  const PoseTolerance tolerance{options.tol_rot, *options.tol_pos};
+  std::mt19937_64 rng(20240611);
+  int successes = 0;
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::Matrix4d pose = forward_kinematics(robot, test::random_configuration(robot, rng));
+    const Goal goal = Goal::met_by(c.goal, pose, test::random_unit_vector(rng));
+    const Objective objective(robot, goal);
+    SolveResult result;
+    solver.solve(objective, robot.nominal_configuration(), options, *workspace, result);
+    const bool reached = verify(robot, goal, result.q, tolerance).reached();
+    EXPECT_EQ(result.converged(), reached) << result.brief_report();
+    successes += reached ? 1 : 0;
+  }
+  EXPECT_GE(successes, c.min_successes);
+}
+
+TEST_P(UnsupportedGoalTest, IsInvalidInputNamingBackendAndGoal) {
+  const UnsupportedGoalCase& c = GetParam();
+  const Robot robot = builtin_robot("ur5");
+  const Goal goal = Goal::met_by(c.goal, forward_kinematics(robot, robot.nominal_configuration()));
+  const SolveResult result = registry().make(c.backend)->solve(
+      Objective(robot, goal), robot.nominal_configuration(), standard_options(100));
+  EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
+  EXPECT_NE(result.message.find(c.backend), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find(std::string("'") + to_string(c.goal) + "' goal"), std::string::npos)
+      << result.message;
+  // A chain with it reports the same, never a success of another goal.
+  const SolveResult chained = make_solver(std::string(c.backend))
+                                  .solve(Objective(robot, goal), robot.nominal_configuration());
+  EXPECT_FALSE(chained.converged());
+}
+
 // An executable instantiates the suites its backends pass; a lean build may have no case for some.
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BackendTest);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(IterationTracingBackendTest);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(PaperGoalsTest);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RandomTargetsTest);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(JointLimitsTest);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GoalsTest);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(UnsupportedGoalTest);
 
 }  // namespace
 
@@ -308,5 +354,12 @@ const BackendRegistry& registry() { return BackendRegistry::global(); }
 
 void PrintTo(const BackendCase& c, std::ostream* out) { *out << c.backend; }
 void PrintTo(const BoundedCase& c, std::ostream* out) { *out << c.backend << " on " << c.robot; }
+void PrintTo(const GoalCase& c, std::ostream* out) {
+  *out << c.backend << "/" << to_string(c.goal) << "/" << c.robot;
+}
+
+void PrintTo(const UnsupportedGoalCase& c, std::ostream* out) {
+  *out << c.backend << "/" << to_string(c.goal);
+}
 
 }  // namespace screwik::conformance

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "screwik/goal.hpp"
 #include "screwik/registry.hpp"
 
 namespace screwik::conformance {
@@ -68,5 +69,29 @@ void PrintTo(const BoundedCase& c, std::ostream* out);
 class RandomTargetsTest : public ::testing::TestWithParam<BoundedCase> {};
 // 30 random targets on the limited UR5 from seeds outside the limits: every Θ within them.
 class JointLimitsTest : public ::testing::TestWithParam<BoundedCase> {};
+
+struct GoalCase {
+  const char* backend;
+  GoalKind goal;
+  const char* robot;  // a built-in robot
+  int max_iterations;
+  int min_successes;  // of 20, observed minus a margin, see each instantiation
+};
+void PrintTo(const GoalCase& c, std::ostream* out);
+
+// 20 random reachable goals of one kind (FK of a random Θ; an axis goal's tool axis random),
+// solved by a Solver of the backend alone from the nominal seed with up to 20 restarts, standard
+// tolerance: the successes are judged by screwik's FK against the goal's own test, and the
+// backend claims exactly those.
+class GoalsTest : public ::testing::TestWithParam<GoalCase> {};
+
+struct UnsupportedGoalCase {
+  const char* backend;
+  GoalKind goal;
+};
+void PrintTo(const UnsupportedGoalCase& c, std::ostream* out);
+
+// A goal the backend cannot solve is invalid_input, with a message naming backend and goal.
+class UnsupportedGoalTest : public ::testing::TestWithParam<UnsupportedGoalCase> {};
 
 }  // namespace screwik::conformance

@@ -17,11 +17,12 @@ inline RunOptions standard_options(int max_iterations) {
   return options;
 }
 
-// Whether FK of the returned Θ reaches the target within the tolerances (limits not checked).
+// Whether FK of the returned Θ reaches the objective's goal within the tolerances, by the goal's
+// own measures (limits not checked).
 inline bool reaches_pose(const Objective& objective, const SolveResult& result,
                          const RunOptions& options) {
   const Robot& robot = objective.robot();
-  const PoseError error = pose_error(forward_kinematics(robot, result.q), objective.target());
+  const PoseError error = objective.goal().error(forward_kinematics(robot, result.q));
   return error.rotation <= options.tol_rot && error.position <= options.position_tolerance(robot);
 }
 

@@ -23,6 +23,21 @@ enum class Method { kNrJl, kLma };
 // KDL LMA's default task-space weight on the rotation (position weight 1).
 constexpr double kLmaRotationWeight = 0.01;
 
+// LMA's task-space weights (translation, then rotation) for a goal: the default for the pose, the
+// unconstrained half weighted 0 for a position or an orientation goal. An axis goal has none: its
+// free spin is about a tool axis, not one of LMA's base-frame axes.
+Eigen::Matrix<double, 6, 1> lma_weights(GoalKind goal) {
+  Eigen::Matrix<double, 6, 1> weights;
+  if (goal == GoalKind::kPosition) {
+    weights << 1, 1, 1, 0, 0, 0;
+  } else if (goal == GoalKind::kOrientation) {
+    weights << 0, 0, 0, 1, 1, 1;
+  } else {
+    weights << 1, 1, 1, kLmaRotationWeight, kLmaRotationWeight, kLmaRotationWeight;
+  }
+  return weights;
+}
+
 // The trace's step kind of an NR_JL slice (the label of the native nr's pseudoinverse step).
 constexpr StepKind kPseudoinverseStep{"jacobian_pinv"};
 
@@ -46,8 +61,14 @@ class SolverCache {
  public:
   template <class Make>
   Solver& get(unsigned max_iterations, double eps, Make make) {
+    return get(max_iterations, eps, GoalKind::kPose, make);
+  }
+  // The same for solvers that also depend on the goal's kind.
+  template <class Make>
+  Solver& get(unsigned max_iterations, double eps, GoalKind goal, Make make) {
     for (Slot& slot : slots_) {
-      if (slot.solver && slot.max_iterations == max_iterations && slot.eps == eps) {
+      if (slot.solver && slot.max_iterations == max_iterations && slot.eps == eps &&
+          slot.goal == goal) {
         return *slot.solver;
       }
     }
@@ -56,6 +77,7 @@ class SolverCache {
     slot.solver = make(max_iterations, eps);
     slot.max_iterations = max_iterations;
     slot.eps = eps;
+    slot.goal = goal;
     return *slot.solver;
   }
 
@@ -64,6 +86,7 @@ class SolverCache {
     std::unique_ptr<Solver> solver;
     unsigned max_iterations = 0;
     double eps = 0.0;
+    GoalKind goal = GoalKind::kPose;
   };
   Slot slots_[2];
   int next_ = 0;
@@ -85,7 +108,8 @@ class KdlWorkspace : public BackendWorkspace {
 
   // Runs at most `max_iterations` iterations from q_in towards `target`, leaving the last iterate
   // in q_out.
-  virtual SliceOutcome run_slice(const KDL::Frame& target, unsigned max_iterations, double eps) = 0;
+  virtual SliceOutcome run_slice(const KDL::Frame& target, GoalKind goal, unsigned max_iterations,
+                                 double eps) = 0;
   virtual const char* describe(int code) const = 0;
 
   const double length_factor;  // metres per model unit
@@ -106,7 +130,8 @@ class NrJlWorkspace final : public KdlWorkspace {
     }
   }
 
-  SliceOutcome run_slice(const KDL::Frame& target, unsigned max_iterations, double eps) override {
+  SliceOutcome run_slice(const KDL::Frame& target, GoalKind, unsigned max_iterations,
+                         double eps) override {
     KDL::ChainIkSolverPos_NR_JL& solver =
         solvers.get(max_iterations, eps, [this](unsigned iterations, double e) {
           return std::make_unique<KDL::ChainIkSolverPos_NR_JL>(chain, lower, upper, fk, velocity,
@@ -134,10 +159,11 @@ class LmaWorkspace final : public KdlWorkspace {
  public:
   explicit LmaWorkspace(const Robot& robot) : KdlWorkspace(robot) {}
 
-  SliceOutcome run_slice(const KDL::Frame& target, unsigned max_iterations, double eps) override {
+  SliceOutcome run_slice(const KDL::Frame& target, GoalKind goal, unsigned max_iterations,
+                         double eps) override {
     KDL::ChainIkSolverPos_LMA& solver =
-        solvers.get(max_iterations, eps, [this](unsigned iterations, double e) {
-          return std::make_unique<KDL::ChainIkSolverPos_LMA>(chain, e,
+        solvers.get(max_iterations, eps, goal, [this, goal](unsigned iterations, double e) {
+          return std::make_unique<KDL::ChainIkSolverPos_LMA>(chain, lma_weights(goal), e,
                                                              static_cast<int>(iterations));
         });
     const int code = solver.CartToJnt(q_in, target, q_out);
@@ -199,10 +225,12 @@ class KdlBackend final : public Backend {
 
  private:
   // KDL's eps (in metres and radians) that implies Err_R ≤ tol_rot and Err_P ≤ tol_pos.
-  double kdl_eps(double tol_rot, double tol_pos_m) const {
+  double kdl_eps(GoalKind goal, double tol_rot, double tol_pos_m) const {
     if (method_ == Method::kNrJl) {
       return std::min(tol_pos_m / std::sqrt(3.0), tol_rot / std::sqrt(6.0));
     }
+    if (goal == GoalKind::kPosition) return tol_pos_m;
+    if (goal == GoalKind::kOrientation) return tol_rot / std::sqrt(2.0);
     return std::min(tol_pos_m, kLmaRotationWeight * tol_rot / std::sqrt(2.0));
   }
 
@@ -216,8 +244,18 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
   auto& ws = static_cast<KdlWorkspace&>(workspace);
   const Robot& robot = objective.robot();
   const double k = ws.length_factor;
+  const GoalKind goal = objective.goal().kind();
+  if (goal == GoalKind::kAxis || (method_ == Method::kNrJl && goal != GoalKind::kPose)) {
+    // Backend::solve reports it as invalid_input.
+    throw InputError("backend '" + name() + "' cannot solve the '" + to_string(goal) + "' goal: " +
+                     (method_ == Method::kNrJl
+                          ? "it solves only the pose goal (kdl-lma takes position and orientation "
+                            "goals)"
+                          : "it solves the pose, position and orientation goals (its task-space "
+                            "weights cannot free a spin about a tool axis)"));
+  }
   const KDL::Frame target = to_kdl_frame(objective.target(), k);
-  const double eps = kdl_eps(monitor.tol_rot(), monitor.tol_pos() * k);
+  const double eps = kdl_eps(goal, monitor.tol_rot(), monitor.tol_pos() * k);
   const StepKind step = method_ == Method::kNrJl ? kPseudoinverseStep : steps::kOther;
   q = seed;
   normalize(robot, q);
@@ -242,10 +280,10 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
     }
     // A spent budget (0: one step) gets a slice of one iteration.
     const bool spent = monitor.remaining_seconds() == 0.0;
-    const int slice = std::min(spent ? 1 : parameters_.slice_iterations,
-                               options.max_iterations - iterations);
+    const int slice =
+        std::min(spent ? 1 : parameters_.slice_iterations, options.max_iterations - iterations);
     to_kdl_joints(robot, q, k, ws.q_in);
-    const SliceOutcome outcome = ws.run_slice(target, static_cast<unsigned>(slice), eps);
+    const SliceOutcome outcome = ws.run_slice(target, goal, static_cast<unsigned>(slice), eps);
     iterations += outcome.iterations;
     from_kdl_joints(robot, ws.q_out, k, q);
     error = objective.pose_error(q, ws.kinematics);
