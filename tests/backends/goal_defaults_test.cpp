@@ -1,0 +1,66 @@
+// Goals other than the pose need no tuning: the default solver with default SolverOptions (no λ,
+// tolerance or restart settings) reaches random reachable position and axis goals, judged by
+// screwik's FK against each goal's own test.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "screwik/model_file.hpp"
+#include "screwik/product_of_exponentials.hpp"
+#include "screwik/registry.hpp"
+#include "screwik/verification.hpp"
+#include "support/random_robots.hpp"
+
+namespace screwik {
+namespace {
+
+// How many of `count` random reachable goals of `kind` the default solver reaches from the
+// nominal seed with default options.
+int reached_with_defaults(const Robot& robot, GoalKind kind, int count, std::uint64_t seed) {
+  const Solver solver = make_solver(default_solver_chain());
+  auto workspace = solver.make_workspace(robot);
+  const SolverOptions defaults;
+  const PoseTolerance tolerance{defaults.tol_rot, 1e-9 * robot.length_scale()};
+  std::mt19937_64 rng(seed);
+  int reached = 0;
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Matrix4d pose = forward_kinematics(robot, test::random_configuration(robot, rng));
+    const Goal goal = Goal::met_by(kind, pose, test::random_unit_vector(rng));
+    SolveResult result;
+    solver.solve(Objective(robot, goal), robot.nominal_configuration(), defaults, *workspace,
+                 result);
+    const bool verified = verify(robot, goal, result.q, tolerance).reached();
+    EXPECT_EQ(result.converged(), verified) << robot.name() << " " << result.brief_report();
+    reached += verified ? 1 : 0;
+  }
+  return reached;
+}
+
+#ifdef SCREWIK_URDF_DIR
+// The Panda's first four joints (panda_link0 → panda_link4) cannot reach most orientations at a
+// position; asked for the position alone, every reachable one converges.
+TEST(GoalDefaults, PandaSubChainReachesEveryRandomPositionWithDefaults) {
+  const Robot panda =
+      load_robot(std::string(SCREWIK_URDF_DIR) + "/panda.urdf", "panda_link0", "panda_link4");
+  ASSERT_EQ(panda.dof(), 4);
+  EXPECT_EQ(reached_with_defaults(panda, GoalKind::kPosition, 200, 11), 200);
+}
+
+TEST(GoalDefaults, PandaReachesEveryRandomAxisGoalWithDefaults) {
+  const Robot panda =
+      load_robot(std::string(SCREWIK_URDF_DIR) + "/panda.urdf", "panda_link0", "panda_link8");
+  EXPECT_EQ(reached_with_defaults(panda, GoalKind::kAxis, 200, 12), 200);
+}
+#endif
+
+TEST(GoalDefaults, PaperRobotsReachEveryRandomPositionAndAxisGoalWithDefaults) {
+  for (const char* name : {"ur5", "wam7r", "stanford"}) {
+    const Robot robot = builtin_robot(name);
+    EXPECT_EQ(reached_with_defaults(robot, GoalKind::kPosition, 100, 13), 100) << name;
+    EXPECT_EQ(reached_with_defaults(robot, GoalKind::kAxis, 100, 14), 100) << name;
+  }
+}
+
+}  // namespace
+}  // namespace screwik
