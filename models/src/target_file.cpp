@@ -36,6 +36,85 @@ Eigen::Matrix4d parse_pose(const json& value, const std::string& where) {
   return pose;
 }
 
+Eigen::Vector3d parse_vector3(const json& value, const std::string& where) {
+  if (!value.is_array() || value.size() != 3) {
+    throw InputError(where + " must be an array of 3 numbers");
+  }
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    v[i] = finite_number(value[static_cast<std::size_t>(i)], where + "[" + std::to_string(i) + "]");
+  }
+  return v;
+}
+
+Eigen::Vector3d parse_unit_vector(const json& value, const std::string& where) {
+  const Eigen::Vector3d v = parse_vector3(value, where);
+  if (std::abs(v.norm() - 1.0) > kUnitVectorTolerance) {
+    char message[160];
+    std::snprintf(message, sizeof message,
+                  " must be a unit vector, its norm is %.9g (allowed: within %g of 1)", v.norm(),
+                  kUnitVectorTolerance);
+    throw InputError(where + message);
+  }
+  return v;
+}
+
+Eigen::Matrix3d parse_rotation(const json& value, const std::string& where) {
+  const std::string shape = " must be a 3x3 matrix written as 3 rows of 3 numbers";
+  if (!value.is_array() || value.size() != 3) throw InputError(where + shape);
+  Eigen::Matrix3d rotation;
+  for (int r = 0; r < 3; ++r) {
+    const json& row = value[static_cast<std::size_t>(r)];
+    if (!row.is_array() || row.size() != 3) throw InputError(where + shape);
+    for (int c = 0; c < 3; ++c) {
+      rotation(r, c) =
+          finite_number(row[static_cast<std::size_t>(c)],
+                        where + "[" + std::to_string(r) + "][" + std::to_string(c) + "]");
+    }
+  }
+  return rotation;
+}
+
+// The goal's kind from which of its fields a target has; `where` names the target.
+GoalKind goal_kind_of_fields(const json& t, const std::string& where) {
+  const bool pose = t.contains("pose"), position = t.contains("position"),
+             rotation = t.contains("rotation"), axis = t.contains("axis"),
+             direction = t.contains("direction");
+  if (pose) {
+    for (const char* field : {"position", "rotation", "axis", "direction"}) {
+      if (t.contains(field)) {
+        throw InputError(where + ": field '" + field +
+                         "' does not go with 'pose' (a pose target is the whole pose)");
+      }
+    }
+    return GoalKind::kPose;
+  }
+  if (axis || direction) {
+    for (const char* field : {"position", "axis", "direction"}) {
+      if (!t.contains(field)) {
+        throw InputError(where + ": missing field '" + field +
+                         "' (an axis target has 'position', 'axis' and 'direction')");
+      }
+    }
+    if (rotation) {
+      throw InputError(where +
+                       ": field 'rotation' does not go with 'axis' (an axis target leaves the "
+                       "spin about the axis free)");
+    }
+    return GoalKind::kAxis;
+  }
+  if (position && rotation) {
+    throw InputError(where +
+                     ": field 'rotation' does not go with a position-only target (give the full "
+                     "'pose' for both)");
+  }
+  if (position) return GoalKind::kPosition;
+  if (rotation) return GoalKind::kOrientation;
+  throw InputError(where +
+                   ": missing field 'pose' (or 'position', 'rotation', or 'position' with "
+                   "'axis' and 'direction')");
+}
+
 Eigen::VectorXd parse_seed(const json& value, const Robot& robot, const std::string& where) {
   if (!value.is_array()) throw InputError(where + " must be an array of joint values");
   if (static_cast<int>(value.size()) != robot.dof()) {
@@ -48,6 +127,36 @@ Eigen::VectorXd parse_seed(const json& value, const Robot& robot, const std::str
         finite_number(value[static_cast<std::size_t>(i)], where + "[" + std::to_string(i) + "]");
   }
   return seed;
+}
+
+json vector_json(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
+
+// A target's goal fields, in the form read_target_file reads back.
+json goal_to_json(const Target& target) {
+  const Goal goal = target.goal_to_reach();
+  switch (goal.kind()) {
+    case GoalKind::kPose: {
+      json pose = json::array();
+      for (int r = 0; r < 4; ++r) {
+        pose.push_back(
+            {target.pose(r, 0), target.pose(r, 1), target.pose(r, 2), target.pose(r, 3)});
+      }
+      return {{"pose", std::move(pose)}};
+    }
+    case GoalKind::kPosition:
+      return {{"position", vector_json(goal.position())}};
+    case GoalKind::kOrientation: {
+      const Eigen::Matrix3d R = goal.rotation();
+      json rotation = json::array();
+      for (int r = 0; r < 3; ++r) rotation.push_back({R(r, 0), R(r, 1), R(r, 2)});
+      return {{"rotation", std::move(rotation)}};
+    }
+    case GoalKind::kAxis:
+      return {{"position", vector_json(goal.position())},
+              {"axis", vector_json(goal.tool_axis())},
+              {"direction", vector_json(goal.base_direction())}};
+  }
+  return {};
 }
 
 }  // namespace
@@ -107,18 +216,56 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
     const json& t = targets[i];
     if (!t.is_object()) throw InputError(where + " must be an object with 'pose' (and 'seed')");
     for (const auto& item : t.items()) {
-      if (item.key() != "pose" && item.key() != "seed") {
-        throw InputError(where + ": unknown key '" + item.key() + "' (allowed: pose, seed)");
+      bool known = false;
+      for (const char* key :
+           {"pose", "position", "rotation", "axis", "direction", "goal", "seed"}) {
+        known = known || item.key() == key;
+      }
+      if (!known) {
+        throw InputError(where + ": unknown key '" + item.key() +
+                         "' (allowed: pose, position, rotation, axis, direction, goal, seed)");
       }
     }
-    if (!t.contains("pose")) throw InputError(where + ": missing field 'pose'");
-    const AcceptedPose accepted =
-        accept_target_pose(parse_pose(t["pose"], where + ": 'pose'"), orthonormalize, where);
+    const GoalKind kind = goal_kind_of_fields(t, where);
+    if (t.contains("goal")) {
+      const json& stated = t["goal"];
+      const std::optional<GoalKind> parsed =
+          stated.is_string() ? parse_goal_kind(stated.get<std::string>()) : std::nullopt;
+      if (!parsed) {
+        throw InputError(where +
+                         ": 'goal' must be \"pose\", \"position\", \"orientation\" or "
+                         "\"axis\", got " +
+                         stated.dump());
+      }
+      if (*parsed != kind) {
+        throw InputError(where + ": 'goal' is \"" + to_string(*parsed) +
+                         "\" but the target's fields make a \"" + to_string(kind) + "\" goal");
+      }
+    }
+    AcceptedPose accepted{Eigen::Matrix4d::Identity(), 0.0};
+    if (kind == GoalKind::kPose) {
+      accepted =
+          accept_target_pose(parse_pose(t["pose"], where + ": 'pose'"), orthonormalize, where);
+    } else if (kind == GoalKind::kOrientation) {
+      accepted.pose.topLeftCorner<3, 3>() = parse_rotation(t["rotation"], where + ": 'rotation'");
+      accepted = accept_target_pose(accepted.pose, orthonormalize, where + ": 'rotation'");
+    } else {
+      accepted.pose.topRightCorner<3, 1>() = parse_vector3(t["position"], where + ": 'position'");
+    }
     if (accepted.projection_distance > file.largest_projection) {
       file.largest_projection = accepted.projection_distance;
       file.largest_projection_target = static_cast<int>(i);
     }
     Target target{accepted.pose, std::nullopt, std::nullopt};
+    if (kind == GoalKind::kPosition) {
+      target.goal = Goal::position(accepted.pose.topRightCorner<3, 1>());
+    } else if (kind == GoalKind::kOrientation) {
+      target.goal = Goal::orientation(accepted.pose.topLeftCorner<3, 3>());
+    } else if (kind == GoalKind::kAxis) {
+      target.goal = Goal::axis(accepted.pose.topRightCorner<3, 1>(),
+                               parse_unit_vector(t["axis"], where + ": 'axis'"),
+                               parse_unit_vector(t["direction"], where + ": 'direction'"));
+    }
     if (t.contains("seed")) target.seed = parse_seed(t["seed"], robot, where + ": 'seed'");
     file.targets.push_back(std::move(target));
   }
@@ -128,11 +275,7 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
 void write_target_file(const std::string& path, const std::vector<Target>& targets) {
   json list = json::array();
   for (const Target& target : targets) {
-    json pose = json::array();
-    for (int r = 0; r < 4; ++r) {
-      pose.push_back({target.pose(r, 0), target.pose(r, 1), target.pose(r, 2), target.pose(r, 3)});
-    }
-    json item = {{"pose", std::move(pose)}};
+    json item = goal_to_json(target);
     if (target.seed) item["seed"] = std::vector<double>(target.seed->begin(), target.seed->end());
     list.push_back(std::move(item));
   }

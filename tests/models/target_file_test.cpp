@@ -52,7 +52,8 @@ TEST(TargetFile, WrittenThenReadBackExactly) {
   pose.topRightCorner<3, 1>() << 1.0 / 3.0, -1e-17, 123456.789;
   Eigen::VectorXd seed(3);
   seed << 0.1, -2.0 / 7.0, 3.0;
-  const std::vector<Target> targets = {{pose, seed}, {Eigen::Matrix4d::Identity(), std::nullopt}};
+  const std::vector<Target> targets = {{pose, seed, std::nullopt},
+                                       {Eigen::Matrix4d::Identity(), std::nullopt, std::nullopt}};
   const std::string path = temp_path("round_trip.json");
   write_target_file(path, targets);
 
@@ -65,6 +66,47 @@ TEST(TargetFile, WrittenThenReadBackExactly) {
   EXPECT_FALSE(file.targets[1].seed.has_value());
   EXPECT_EQ(file.largest_projection_target, -1);
   std::filesystem::remove(path);
+}
+
+TEST(TargetFile, EveryGoalIsReadAndWrittenBackExactly) {
+  const Robot robot = builtin_robot("3r");
+  const std::string path =
+      file_with("goals.json",
+                std::string("{\"targets\": [{\"pose\": ") + kIdentity + ", \"goal\": \"pose\"}, " +
+                    "{\"position\": [1, 2, 3], \"seed\": [0.1, 0.2, 0.3]}, " +
+                    "{\"rotation\": [[0,-1,0],[1,0,0],[0,0,1]], \"goal\": \"orientation\"}, " +
+                    "{\"position\": [4, 5, 6], \"axis\": [0, 0, 1], \"direction\": [0, 1, 0], " +
+                    "\"goal\": \"axis\"}]}");
+  const TargetFile file = read_target_file(path, robot, false);
+  ASSERT_EQ(file.targets.size(), 4u);
+  EXPECT_FALSE(file.targets[0].goal.has_value());
+  EXPECT_EQ(file.targets[0].goal_to_reach().kind(), GoalKind::kPose);
+  const Goal position = file.targets[1].goal_to_reach();
+  EXPECT_EQ(position.kind(), GoalKind::kPosition);
+  EXPECT_EQ(position.position(), Eigen::Vector3d(1, 2, 3));
+  EXPECT_TRUE(file.targets[1].seed.has_value());
+  const Goal orientation = file.targets[2].goal_to_reach();
+  EXPECT_EQ(orientation.kind(), GoalKind::kOrientation);
+  EXPECT_EQ(orientation.rotation()(1, 0), 1.0);
+  const Goal axis = file.targets[3].goal_to_reach();
+  EXPECT_EQ(axis.kind(), GoalKind::kAxis);
+  EXPECT_EQ(axis.position(), Eigen::Vector3d(4, 5, 6));
+  EXPECT_EQ(axis.tool_axis(), Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(axis.base_direction(), Eigen::Vector3d::UnitY());
+
+  const std::string written = temp_path("goals_written.json");
+  write_target_file(written, file.targets);
+  const TargetFile again = read_target_file(written, robot, false);
+  ASSERT_EQ(again.targets.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Goal a = file.targets[k].goal_to_reach(), b = again.targets[k].goal_to_reach();
+    EXPECT_EQ(a.kind(), b.kind()) << k;
+    EXPECT_EQ(a.pose(), b.pose()) << k;
+    EXPECT_EQ(a.tool_axis(), b.tool_axis()) << k;
+    EXPECT_EQ(a.base_direction(), b.base_direction()) << k;
+  }
+  std::filesystem::remove(path);
+  std::filesystem::remove(written);
 }
 
 TEST(TargetFile, WriteToAnUnwritablePathIsAnInputError) {
@@ -132,6 +174,36 @@ TEST(TargetFile, EveryMalformedInputNamesTheFileTheTargetAndTheField) {
       {"seed_string_entry",
        "{\"targets\": [{" + pose + ", \"seed\": [0,\"a\",0]}]}",
        {"target 1", "'seed'[1]", "must be a number"}},
+      {"axis_not_unit",
+       "{\"targets\": [{\"position\": [1,2,3], \"axis\": [0,0,2], \"direction\": [0,0,1]}]}",
+       {"target 1", "'axis'", "unit vector"}},
+      {"direction_not_unit",
+       "{\"targets\": [{\"position\": [1,2,3], \"axis\": [0,0,1], \"direction\": [0,0.5,0]}]}",
+       {"target 1", "'direction'", "unit vector"}},
+      {"axis_without_direction",
+       "{\"targets\": [{\"position\": [1,2,3], \"axis\": [0,0,1]}]}",
+       {"target 1", "'direction'"}},
+      {"axis_without_position",
+       "{\"targets\": [{\"axis\": [0,0,1], \"direction\": [0,0,1]}]}",
+       {"target 1", "'position'"}},
+      {"position_with_rotation",
+       "{\"targets\": [{\"position\": [1,2,3], \"rotation\": [[1,0,0],[0,1,0],[0,0,1]]}]}",
+       {"target 1", "'rotation'", "position-only"}},
+      {"pose_with_position",
+       "{\"targets\": [{" + pose + ", \"position\": [1,2,3]}]}",
+       {"target 1", "'position'", "'pose'"}},
+      {"position_short",
+       "{\"targets\": [{\"position\": [1,2]}]}",
+       {"target 1", "'position'", "3 numbers"}},
+      {"rotation_reflection",
+       "{\"targets\": [{\"rotation\": [[-1,0,0],[0,1,0],[0,0,1]]}]}",
+       {"target 1", "'rotation'", "SO(3)"}},
+      {"goal_disagrees",
+       "{\"targets\": [{\"position\": [1,2,3], \"goal\": \"axis\"}]}",
+       {"target 1", "'goal'", "\"axis\"", "\"position\""}},
+      {"goal_unknown",
+       "{\"targets\": [{" + pose + ", \"goal\": \"full\"}]}",
+       {"target 1", "'goal'", "\"full\""}},
   };
   for (const Malformed& c : cases) {
     const std::string path = file_with(std::string(c.name) + ".json", c.text);

@@ -1,8 +1,12 @@
 // The targets file of `screwik solve` and `screwik compare`:
 //   {"targets": [{"pose": [[r00,r01,r02,px],[r10,r11,r12,py],[r20,r21,r22,pz],[0,0,0,1]],
 //                 "seed": [0.1, 0.2, ...]}]}
-// `seed` (the initial guess Θ₀) is optional. Malformed input is an InputError that names the
-// file, the target (1-based) and the field.
+// Each target is one goal (goal.hpp): {"pose": 4x4}, {"position": [x, y, z]}, {"rotation": 3x3}
+// or {"position": [x, y, z], "axis": [ax, ay, az], "direction": [dx, dy, dz]} (a unit tool-frame
+// axis along a unit base-frame direction), optionally with "goal": "pose" | "position" |
+// "orientation" | "axis", which must agree with the fields. `seed` (the initial guess Θ₀) is
+// optional. Malformed input is an InputError that names the file, the target (1-based) and the
+// field.
 #pragma once
 
 #include <Eigen/Core>
@@ -40,12 +44,14 @@ struct TargetFile {
 
 // Throws InputError naming the file, the target and the field for an unreadable file, malformed
 // JSON, a missing or unknown key, an empty target list, a non-finite or non-numeric value, a pose
-// that is not a rigid transform (accept_target_pose), or a seed whose length is not the robot's
-// joint count.
+// or rotation that is not a rigid transform (accept_target_pose), fields of two goals in one
+// target (a position-only target with a rotation), an axis or direction that is not a unit vector,
+// a "goal" that disagrees with the fields, or a seed whose length is not the robot's joint count.
+// A target other than a pose gets Target::goal.
 TargetFile read_target_file(const std::string& path, const Robot& robot, bool orthonormalize);
 
-// Writes `targets` in the format above, every number to full precision, so read_target_file
-// returns them exactly. Throws InputError when the file cannot be written.
+// Writes `targets` (each by its goal) in the format above, every number to full precision, so
+// read_target_file returns them exactly. Throws InputError when the file cannot be written.
 void write_target_file(const std::string& path, const std::vector<Target>& targets);
 
 }  // namespace screwik
