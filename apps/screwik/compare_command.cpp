@@ -10,6 +10,7 @@
 #include "comparison_plot.hpp"
 #include "comparison_report.hpp"
 #include "machine_description.hpp"
+#include "number_list.hpp"
 #include "progress_bar.hpp"
 #include "robot_option.hpp"
 #include "screwik/backends.hpp"
@@ -26,6 +27,9 @@ namespace {
 // The peer every comparison is measured against when it is built: KDL's joint-limited
 // Newton–Raphson, the solver of TRAC-IK's published baseline.
 constexpr char kPeer[] = "kdl-nr-jl";
+// NR_JL takes only the pose; for position and orientation goals the peer is KDL's LMA with the
+// task-space weights of the goal (as TRAC-IK's users ask KDL for a position).
+constexpr char kGoalPeer[] = "kdl-lma";
 // Compared by default after the default chain, when registered: screwik's own backends
 // (backends/native/), then the fastest backend of each peer library (README, "Backends").
 constexpr const char* kDefaultBackends[] = {"lm",   "niccd",       "nr",      "ccd",
@@ -37,13 +41,21 @@ struct CompareOptions {
   std::string backends;
   std::string start = "nominal";
   std::string tolerance = "standard";
+  std::string goal = "pose";
+  std::string axis;
   std::string format = "table";
   std::string plot;
   bool orthonormalize = false;
   SolverFlags solver;
 };
 
-std::vector<std::string> default_backends() {
+// The peer of a goal: NR_JL for the pose, LMA for a position or an orientation, none for an axis.
+const char* peer_of(GoalKind goal) {
+  if (goal == GoalKind::kPose) return kPeer;
+  return goal == GoalKind::kAxis ? "" : kGoalPeer;
+}
+
+std::vector<std::string> default_backends(GoalKind goal) {
   const BackendRegistry& registry = BackendRegistry::global();
   std::vector<std::string> names = {default_solver_chain()};
   for (const char* name : kDefaultBackends) {
@@ -51,7 +63,8 @@ std::vector<std::string> default_backends() {
       names.emplace_back(name);
     }
   }
-  if (registry.contains(kPeer)) names.emplace_back(kPeer);
+  const std::string peer = peer_of(goal);
+  if (!peer.empty() && registry.contains(peer)) names.push_back(peer);
   return names;
 }
 
@@ -86,8 +99,9 @@ int run_compare(const CompareOptions& options) {
   solver_options.random_seed = restart_seed(options.solver.random_seed);
   const BackendSettings settings = options.solver.backend_settings();
 
+  const GoalKind goal = *parse_goal_kind(options.goal);
   const std::vector<std::string> names =
-      options.backends.empty() ? default_backends() : split_backends(options.backends);
+      options.backends.empty() ? default_backends(goal) : split_backends(options.backends);
   const std::vector<BackendSettings> chain_settings = settings_per_chain(settings, names);
   std::vector<Solver> solvers;
   for (std::size_t c = 0; c < names.size(); ++c) {
@@ -100,7 +114,17 @@ int run_compare(const CompareOptions& options) {
     const int count = std::stoi(options.targets);
     if (count < 1) throw InputError("--targets: give a count of at least 1, or a targets file");
     targets = random_targets(robot, count, options.solver.random_seed, start);
+    const Eigen::Vector3d axis =
+        options.axis.empty() ? Eigen::Vector3d::UnitZ() : parse_unit_vector(options.axis, "--axis");
+    if (goal != GoalKind::kPose) {
+      for (Target& target : targets) target.goal = Goal::met_by(goal, target.pose, axis);
+    }
   } else {
+    if (goal != GoalKind::kPose || !options.axis.empty()) {
+      throw InputError(
+          "--goal and --axis go with random targets (--targets N); a targets file "
+          "gives each target's goal by its fields");
+    }
     targets = read_target_file(options.targets, robot, options.orthonormalize).targets;
     fill_missing_seeds(robot, targets, options.solver.random_seed, start);
     targets_source = options.targets;
@@ -121,9 +145,13 @@ int run_compare(const CompareOptions& options) {
   report.targets = static_cast<int>(targets.size());
   report.random_seed = options.solver.random_seed;
   report.start = options.start;
+  report.goal = is_count(options.targets) ? options.goal : "file";
   report.tolerance = tolerance;
   report.options = solver_options;
-  if (std::find(names.begin(), names.end(), kPeer) != names.end()) report.peer = kPeer;
+  const std::string peer = peer_of(goal);
+  if (!peer.empty() && std::find(names.begin(), names.end(), peer) != names.end()) {
+    report.peer = peer;
+  }
   report.machine = machine_description();
   report.build_type = build_type();
   for (const BackendRun& run : runs) report.backends.push_back(summarize(run));
@@ -159,7 +187,16 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   command->add_option("--backends", options->backends,
                       "comma-separated backends or chains a+b (default: " + default_solver_chain() +
                           ", every native backend, nlopt-lbfgs, ceres-lm and kdl-nr-jl when "
-                          "built)");
+                          "built; kdl-lma instead of kdl-nr-jl for position and orientation "
+                          "goals, neither for axis goals)");
+  command
+      ->add_option("--goal", options->goal,
+                   "the goal of the random targets, from FK(q): pose, position, orientation or "
+                   "axis (position and the --axis tool axis along its direction at q)")
+      ->check(CLI::IsMember({"pose", "position", "orientation", "axis"}))
+      ->capture_default_str();
+  command->add_option("--axis", options->axis,
+                      "with --goal axis: the tool-frame unit axis \"ax ay az\" (default 0 0 1)");
   command->add_option("--start", options->start, "initial guesses: nominal (mid-limits) or random")
       ->check(CLI::IsMember({"nominal", "random"}))
       ->capture_default_str();

@@ -49,7 +49,8 @@ std::vector<std::string> header_lines(const ComparisonReport& report) {
                        std::to_string(report.random_seed) + ")"
                  : "from " + report.targets_source;
   lines.push_back("screwik compare: " + report.robot + " (" + std::to_string(report.dof) +
-                  " joints), " + targets + ", " + report.start + " start");
+                  " joints), " + targets + ", " + report.start + " start" +
+                  (report.goal == "pose" ? "" : ", goal " + report.goal));
   char line[256];
   std::snprintf(line, sizeof line,
                 "success: Err_R <= %g and Err_P <= %g %s (%s tolerance) and within limits, by "
@@ -180,6 +181,7 @@ json report_to_json(const ComparisonReport& report) {
       {"targets_source", report.targets_source},
       {"random_seed", report.random_seed},
       {"start", report.start},
+      {"goal", report.goal},
       {"tolerance",
        {{"name", report.tolerance.name},
         {"rot", report.tolerance.rot},

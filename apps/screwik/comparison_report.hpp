@@ -25,7 +25,8 @@ struct ComparisonReport {
   std::string targets_source;  // "random" or the targets file
   int targets = 0;
   std::uint64_t random_seed = 0;
-  std::string start;  // "nominal" or "random"
+  std::string start;          // "nominal" or "random"
+  std::string goal = "pose";  // the goal kind of random targets (goal.hpp); "file": the file's
   ComparisonTolerance tolerance;
   SolverOptions options;
   std::string peer;  // the backend the ratios are taken against; empty when none ran

@@ -2,9 +2,11 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "screwik/error.hpp"
+#include "screwik/goal.hpp"
 
 namespace screwik::cli {
 
@@ -40,6 +42,26 @@ Eigen::VectorXd parse_joint_values(const std::string& text, const Robot& robot,
                      ")");
   }
   return Eigen::Map<const Eigen::VectorXd>(values.data(), robot.dof());
+}
+
+Eigen::Vector3d parse_vector3(const std::string& text, const std::string& option) {
+  const std::vector<double> values = parse_number_list(text, option);
+  if (values.size() != 3) {
+    throw InputError(option + " takes 3 numbers \"x y z\", got " + std::to_string(values.size()));
+  }
+  return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
+Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option) {
+  const Eigen::Vector3d v = parse_vector3(text, option);
+  if (std::abs(v.norm() - 1.0) > kUnitVectorTolerance) {
+    char message[160];
+    std::snprintf(message, sizeof message,
+                  " must be a unit vector, its norm is %.9g (allowed: within %g of 1)", v.norm(),
+                  kUnitVectorTolerance);
+    throw InputError(option + message);
+  }
+  return v;
 }
 
 }  // namespace screwik::cli

@@ -17,4 +17,10 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 Eigen::VectorXd parse_joint_values(const std::string& text, const Robot& robot,
                                    const std::string& option);
 
+// Three numbers "x y z"; throws InputError naming `option` for another count.
+Eigen::Vector3d parse_vector3(const std::string& text, const std::string& option);
+// Three numbers of a unit vector (to kUnitVectorTolerance, screwik/goal.hpp); throws InputError
+// naming `option` and the norm otherwise.
+Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option);
+
 }  // namespace screwik::cli

@@ -12,6 +12,7 @@
 #include "robot_option.hpp"
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
+#include "screwik/goal.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/target_file.hpp"
 #include "solver_flags.hpp"
@@ -26,6 +27,10 @@ struct SolveCommandOptions {
   RobotOption robot;
   std::string targets;
   std::string pose;
+  std::string goal;  // empty: as the one-off flags say
+  std::string position;
+  std::string axis;
+  std::string direction;
   std::string seed;
   std::string backend = default_solver_chain();
   std::string output;
@@ -34,12 +39,13 @@ struct SolveCommandOptions {
   SolverFlags solver;
 };
 
-json result_to_json(const SolveResult& result, bool with_trace) {
+json result_to_json(const SolveResult& result, GoalKind goal, bool with_trace) {
   json out = {{"q", vector_to_json(result.q)},   {"status", to_string(result.status)},
               {"iterations", result.iterations}, {"f", result.f},
               {"err_rot", result.err_rot},       {"err_pos", result.err_pos},
               {"time_us", result.elapsed_us},    {"backend", result.backend},
               {"restart", result.restart},       {"message", result.message}};
+  out["goal"] = to_string(goal);
   if (with_trace) {
     json trace = json::array();
     for (const TraceEntry& entry : result.trace) {
@@ -55,11 +61,13 @@ json result_to_json(const SolveResult& result, bool with_trace) {
   return out;
 }
 
-void print_readable(const Robot& robot, const std::string& solver, const SolveResult& result) {
+void print_readable(const Robot& robot, const std::string& solver, GoalKind goal,
+                    const SolveResult& result) {
   const std::string unit = robot.length_unit().empty() ? "model units" : robot.length_unit();
-  std::printf("%s, solver %s: %s after %d iterations in %.1f us (backend %s, restart %d)\n",
-              robot.name().c_str(), solver.c_str(), to_string(result.status), result.iterations,
-              result.elapsed_us, result.backend.c_str(), result.restart);
+  std::printf(
+      "%s, solver %s, goal %s: %s after %d iterations in %.1f us (backend %s, restart %d)\n",
+      robot.name().c_str(), solver.c_str(), to_string(goal), to_string(result.status),
+      result.iterations, result.elapsed_us, result.backend.c_str(), result.restart);
   if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
   std::printf("  Err_R = %.3g, Err_P = %.3g %s\n", result.err_rot, result.err_pos, unit.c_str());
   for (int i = 0; i < result.q.size() && i < robot.dof(); ++i) {
@@ -87,12 +95,94 @@ void write_json(const json& document, const std::string& path) {
   if (!out) throw InputError("failed writing --output file '" + path + "'");
 }
 
-int run_solve(const SolveCommandOptions& options) {
-  if (options.targets.empty() == options.pose.empty()) {
-    throw InputError("give exactly one of --targets FILE and --pose \"x y z qw qx qy qz\"");
+// The goal of a one-off solve: --goal, or the one its flags make (--pose: pose; --position with
+// --direction: axis; --position alone: position). Throws InputError when a flag does not go with
+// the goal.
+GoalKind one_off_goal(const SolveCommandOptions& options) {
+  const bool pose = !options.pose.empty(), position = !options.position.empty(),
+             axis = !options.axis.empty(), direction = !options.direction.empty();
+  const GoalKind goal = !options.goal.empty() ? *parse_goal_kind(options.goal)
+                        : pose                ? GoalKind::kPose
+                        : direction || axis   ? GoalKind::kAxis
+                                              : GoalKind::kPosition;
+  const std::string named = std::string("--goal ") + to_string(goal);
+  const auto require = [&](bool given, const char* flag) {
+    if (!given) throw InputError(named + " needs " + flag);
+  };
+  const auto refuse = [&](bool given, const char* flag) {
+    if (given) throw InputError(std::string(flag) + " does not go with " + named);
+  };
+  switch (goal) {
+    case GoalKind::kPose:
+    case GoalKind::kOrientation:
+      require(pose, "--pose \"x y z qw qx qy qz\"");
+      refuse(position, "--position");
+      break;
+    case GoalKind::kPosition:
+      require(position, "--position \"x y z\"");
+      refuse(pose, "--pose");
+      break;
+    case GoalKind::kAxis:
+      require(position, "--position \"x y z\"");
+      require(direction, "--direction \"dx dy dz\"");
+      refuse(pose, "--pose");
+      break;
   }
-  if (!options.seed.empty() && options.pose.empty()) {
-    throw InputError("--seed goes with --pose; a targets file gives each target's \"seed\"");
+  if (goal != GoalKind::kAxis) {
+    refuse(axis, "--axis");
+    refuse(direction, "--direction");
+  }
+  return goal;
+}
+
+// The one target of a one-off solve.
+Target one_off_target(const SolveCommandOptions& options, GoalKind goal) {
+  Target target{Eigen::Matrix4d::Identity(), std::nullopt, std::nullopt};
+  if (goal == GoalKind::kPose || goal == GoalKind::kOrientation) {
+    const std::vector<double> values = parse_number_list(options.pose, "--pose");
+    const AcceptedPose accepted = pose_from_position_quaternion(values, options.orthonormalize);
+    target.pose = accepted.pose;
+    if (options.orthonormalize) {
+      std::fprintf(stderr,
+                   "screwik: --orthonormalize: normalised the --pose quaternion (its norm was "
+                   "%.9g: moved by %.3g)\n",
+                   Eigen::Map<const Eigen::Vector4d>(values.data() + 3).norm(),
+                   accepted.projection_distance);
+    }
+    // For an orientation, the quaternion gives the rotation; the position is ignored.
+    if (goal == GoalKind::kOrientation) {
+      target.goal = Goal::orientation(accepted.pose.topLeftCorner<3, 3>());
+      target.pose = target.goal->pose();
+    }
+    return target;
+  }
+  const Eigen::Vector3d position = parse_vector3(options.position, "--position");
+  target.goal = goal == GoalKind::kPosition
+                    ? Goal::position(position)
+                    : Goal::axis(position,
+                                 options.axis.empty() ? Eigen::Vector3d::UnitZ()
+                                                      : parse_unit_vector(options.axis, "--axis"),
+                                 parse_unit_vector(options.direction, "--direction"));
+  target.pose = target.goal->pose();
+  return target;
+}
+
+int run_solve(const SolveCommandOptions& options) {
+  const bool one_off = !options.pose.empty() || !options.position.empty();
+  if (options.targets.empty() == !one_off) {
+    throw InputError(
+        "give exactly one of --targets FILE, --pose \"x y z qw qx qy qz\" and --position "
+        "\"x y z\"");
+  }
+  if (!options.seed.empty() && !one_off) {
+    throw InputError(
+        "--seed goes with --pose or --position; a targets file gives each target's "
+        "\"seed\"");
+  }
+  if (!one_off && (!options.goal.empty() || !options.axis.empty() || !options.direction.empty())) {
+    throw InputError(
+        "--goal, --axis and --direction go with a one-off solve (--pose or "
+        "--position); a targets file gives each target's goal by its fields");
   }
   const Robot robot = options.robot.load();
   SolverOptions solver_options = options.solver.options(SolverOptions{}.tol_rot, std::nullopt);
@@ -101,23 +191,14 @@ int run_solve(const SolveCommandOptions& options) {
       make_checked_solver(options.backend, robot, options.solver.backend_settings());
 
   TargetFile file;
-  if (!options.pose.empty()) {
-    const std::vector<double> values = parse_number_list(options.pose, "--pose");
-    const AcceptedPose accepted = pose_from_position_quaternion(values, options.orthonormalize);
-    Target target{accepted.pose, std::nullopt, std::nullopt};
+  if (one_off) {
+    Target target = one_off_target(options, one_off_goal(options));
     if (!options.seed.empty()) target.seed = parse_joint_values(options.seed, robot, "--seed");
     file.targets.push_back(std::move(target));
-    if (options.orthonormalize) {
-      std::fprintf(stderr,
-                   "screwik: --orthonormalize: normalised the --pose quaternion (its norm was "
-                   "%.9g: moved by %.3g)\n",
-                   Eigen::Map<const Eigen::Vector4d>(values.data() + 3).norm(),
-                   accepted.projection_distance);
-    }
   } else {
     file = read_target_file(options.targets, robot, options.orthonormalize);
   }
-  if (options.orthonormalize && options.pose.empty()) {
+  if (options.orthonormalize && !one_off) {
     std::fprintf(stderr,
                  "screwik: --orthonormalize: projected %zu target rotation(s) onto SO(3); largest "
                  "move ||R_projected - R_given||_F = %.3g (target %d)\n",
@@ -127,15 +208,17 @@ int run_solve(const SolveCommandOptions& options) {
   const std::unique_ptr<Solver::Workspace> workspace = solver.make_workspace(robot);
   json results = json::array();
   SolveResult result;
+  GoalKind goal = GoalKind::kPose;
   for (const Target& target : file.targets) {
-    const Objective objective(robot, target.pose);
+    const Objective objective(robot, target.goal_to_reach());
+    goal = objective.goal().kind();
     const Eigen::VectorXd seed = target.seed.value_or(robot.nominal_configuration());
     solver.solve(objective, seed, solver_options, *workspace, result);
-    results.push_back(result_to_json(result, options.trace));
+    results.push_back(result_to_json(result, goal, options.trace));
   }
   const json document = {{"robot", robot.name()}, {"backend", solver.name()}, {"results", results}};
-  if (!options.pose.empty()) {
-    print_readable(robot, solver.name(), result);
+  if (one_off) {
+    print_readable(robot, solver.name(), goal, result);
     if (!options.output.empty()) write_json(document, options.output);
   } else {
     write_json(document, options.output);
@@ -150,12 +233,27 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "solve", "inverse kinematics for the poses of a targets file, or for one --pose");
   options->robot.add_to(*command);
-  CLI::Option* targets =
-      command->add_option("--targets", options->targets,
-                          "JSON file {\"targets\": [{\"pose\": 4x4, \"seed\": [...] (optional)}]}");
+  CLI::Option* targets = command->add_option(
+      "--targets", options->targets,
+      "JSON file {\"targets\": [{\"pose\": 4x4, \"seed\": [...] (optional)}]}; a target "
+      "may be a \"position\", a \"rotation\" or a \"position\" with "
+      "\"axis\" and \"direction\" instead");
   CLI::Option* pose = command->add_option(
       "--pose", options->pose, "one pose \"x y z qw qx qy qz\" (model units, unit quaternion)");
   targets->excludes(pose);
+  command
+      ->add_option("--goal", options->goal,
+                   "one-off goal: pose (--pose), position (--position), orientation (the --pose "
+                   "quaternion; its position ignored) or axis (--position, --axis, --direction); "
+                   "default: the one the flags make")
+      ->check(CLI::IsMember({"pose", "position", "orientation", "axis"}));
+  command->add_option("--position", options->position,
+                      "a position goal \"x y z\" (model units), or the position of an axis goal");
+  command->add_option("--axis", options->axis,
+                      "axis goal: the tool-frame unit axis \"ax ay az\" (default 0 0 1)");
+  command->add_option(
+      "--direction", options->direction,
+      "axis goal: the base-frame unit direction \"dx dy dz\" the axis points along");
   command->add_option("--seed", options->seed,
                       "with --pose: the initial guess \"q1 ... qn\" (default: mid-limits, 0 for "
                       "continuous joints)");
