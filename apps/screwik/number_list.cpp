@@ -2,7 +2,6 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 #include "screwik/error.hpp"
@@ -54,12 +53,8 @@ Eigen::Vector3d parse_vector3(const std::string& text, const std::string& option
 
 Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option) {
   const Eigen::Vector3d v = parse_vector3(text, option);
-  if (std::abs(v.norm() - 1.0) > kUnitVectorTolerance) {
-    char message[160];
-    std::snprintf(message, sizeof message,
-                  " must be a unit vector, its norm is %.9g (allowed: within %g of 1)", v.norm(),
-                  kUnitVectorTolerance);
-    throw InputError(option + message);
+  if (const std::string problem = unit_vector_problem(v); !problem.empty()) {
+    throw InputError(option + problem);
   }
   return v;
 }

@@ -15,15 +15,21 @@ void check_finite(const Eigen::Vector3d& v, const char* field) {
 
 void check_unit(const Eigen::Vector3d& v, const char* field) {
   check_finite(v, field);
-  if (std::abs(v.norm() - 1.0) > kUnitVectorTolerance) {
-    std::ostringstream out;
-    out << "goal " << field << " must be a unit vector, its norm is " << v.norm()
-        << " (allowed: within " << kUnitVectorTolerance << " of 1)";
-    throw InputError(out.str());
+  if (const std::string problem = unit_vector_problem(v); !problem.empty()) {
+    throw InputError(std::string("goal ") + field + problem);
   }
 }
 
 }  // namespace
+
+std::string unit_vector_problem(const Eigen::Vector3d& v) {
+  if (std::abs(v.norm() - 1.0) <= kUnitVectorTolerance) return {};
+  std::ostringstream out;
+  out.precision(9);
+  out << " must be a unit vector, its norm is " << v.norm() << " (allowed: within "
+      << kUnitVectorTolerance << " of 1)";
+  return out.str();
+}
 
 const char* to_string(GoalKind kind) {
   switch (kind) {

@@ -49,12 +49,8 @@ Eigen::Vector3d parse_vector3(const json& value, const std::string& where) {
 
 Eigen::Vector3d parse_unit_vector(const json& value, const std::string& where) {
   const Eigen::Vector3d v = parse_vector3(value, where);
-  if (std::abs(v.norm() - 1.0) > kUnitVectorTolerance) {
-    char message[160];
-    std::snprintf(message, sizeof message,
-                  " must be a unit vector, its norm is %.9g (allowed: within %g of 1)", v.norm(),
-                  kUnitVectorTolerance);
-    throw InputError(where + message);
+  if (const std::string problem = unit_vector_problem(v); !problem.empty()) {
+    throw InputError(where + problem);
   }
   return v;
 }

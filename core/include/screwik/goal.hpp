@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "screwik/pose_error.hpp"
@@ -20,6 +21,9 @@ std::optional<GoalKind> parse_goal_kind(std::string_view name);
 
 // An axis or direction is a unit vector when |‖v‖ − 1| is within this bound.
 inline constexpr double kUnitVectorTolerance = 1e-6;
+// Empty for a unit vector, else " must be a unit vector, its norm is … (allowed: …)", to follow
+// the name of the field.
+std::string unit_vector_problem(const Eigen::Vector3d& v);
 
 // A goal, built in one line from what the planner holds. Every factory throws InputError, naming
 // the field, for a non-finite value, a pose or rotation that is not a rigid transform (as
