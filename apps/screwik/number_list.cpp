@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "screwik/error.hpp"
+#include "screwik/goal.hpp"
 
 namespace screwik::cli {
 
@@ -40,6 +41,22 @@ Eigen::VectorXd parse_joint_values(const std::string& text, const Robot& robot,
                      ")");
   }
   return Eigen::Map<const Eigen::VectorXd>(values.data(), robot.dof());
+}
+
+Eigen::Vector3d parse_vector3(const std::string& text, const std::string& option) {
+  const std::vector<double> values = parse_number_list(text, option);
+  if (values.size() != 3) {
+    throw InputError(option + " takes 3 numbers \"x y z\", got " + std::to_string(values.size()));
+  }
+  return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
+Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option) {
+  const Eigen::Vector3d v = parse_vector3(text, option);
+  if (const std::string problem = unit_vector_problem(v); !problem.empty()) {
+    throw InputError(option + problem);
+  }
+  return v;
 }
 
 }  // namespace screwik::cli
