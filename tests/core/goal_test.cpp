@@ -108,6 +108,11 @@ TEST(Goal, ErrorMeasuresAreEachGoalsOwn) {
   spun.topLeftCorner<3, 3>() =
       R * Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   EXPECT_NEAR(axis.error(spun).rotation, tilted.rotation, 1e-15);
+  // As angles: the tilt of the axis (0.3 rad) and the rotation between R and I (0.3 rad too).
+  EXPECT_NEAR(goal_angle(GoalKind::kAxis, tilted.rotation), 0.3, 1e-14);
+  EXPECT_NEAR(goal_angle(GoalKind::kOrientation, orientation.rotation), 0.3, 1e-14);
+  EXPECT_NEAR(goal_angle(GoalKind::kPose, orientation.rotation), 0.3, 1e-14);
+  EXPECT_EQ(goal_angle(GoalKind::kPosition, position.rotation), 0.0);
 }
 
 TEST(Goal, VerifyJudgesByTheGoalsOwnTest) {
