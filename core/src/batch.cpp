@@ -70,8 +70,17 @@ BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const Solver
         solve_target(i, ws);
         solved_[i] = 1;
         if (control.progress) {
+          // A progress call that throws stops the batch under the same lock, so that no other
+          // thread calls progress after it.
           const std::lock_guard lock(progress_mutex);
-          control.progress(++done, total);
+          if (failure) return;
+          try {
+            control.progress(++done, total);
+          } catch (...) {
+            failure = std::current_exception();
+            failed.store(true);
+            return;
+          }
         }
       }
     } catch (...) {

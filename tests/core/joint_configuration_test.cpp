@@ -68,12 +68,13 @@ TEST(JointConfiguration, NormalizeWrapsContinuousJointsAndClampsLimitedOnes) {
 }
 
 TEST(JointConfiguration, LeavesLimitsOnlyOnALimitAndOutwards) {
-  const Joint& d2 = test_robot().joint(1);
+  const Robot robot = test_robot();
+  const Joint& d2 = robot.joint(1);
   EXPECT_TRUE(leaves_limits(d2, 200.0, 1.0));
   EXPECT_TRUE(leaves_limits(d2, -200.0, -1.0));
   EXPECT_FALSE(leaves_limits(d2, 200.0, -1.0));
   EXPECT_FALSE(leaves_limits(d2, 0.0, 1.0));
-  EXPECT_FALSE(leaves_limits(test_robot().joint(0), 1e9, 1.0));  // no limits
+  EXPECT_FALSE(leaves_limits(robot.joint(0), 1e9, 1.0));  // no limits
 }
 
 TEST(JointConfiguration, DistanceDividesLengthsByLAndComparesContinuousJointsModuloTwoPi) {
