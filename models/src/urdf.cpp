@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -37,9 +38,35 @@ class UrdfdomErrors : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+// The offset of the first byte of `text` that is not part of a well-formed UTF-8 character, or a
+// NUL byte; nullopt when there is none.
+std::optional<std::size_t> invalid_utf8_at(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto lead = static_cast<unsigned char>(text[i]);
+    const std::size_t length = lead == 0           ? 0
+                               : lead < 0x80       ? 1
+                               : (lead >> 5) == 6  ? 2
+                               : (lead >> 4) == 14 ? 3
+                               : (lead >> 3) == 30 ? 4
+                                                   : 0;
+    if (length == 0 || i + length > text.size()) return i;
+    for (std::size_t k = 1; k < length; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 2) return i;
+    }
+    i += length;
+  }
+  return std::nullopt;
+}
+
 class UrdfChain {
  public:
   UrdfChain(std::string_view xml, std::string source) : source_(std::move(source)) {
+    // tinyxml trusts UTF-8 lead bytes to say how long a character is, and reads past the end of
+    // the text when the last one is cut short: check the encoding first.
+    if (const std::optional<std::size_t> bad = invalid_utf8_at(xml)) {
+      fail("not valid UTF-8 text (byte " + std::to_string(*bad + 1) + "): a URDF is an XML file");
+    }
     const std::string text(xml);
     // urdfdom reports malformed XML as tinyxml's bare description; say where it is.
     TiXmlDocument document;

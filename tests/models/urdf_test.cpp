@@ -511,6 +511,19 @@ TEST(UrdfErrors, JointCycleIsNamedAndRejected) {
             2);
 }
 
+// tinyxml reads past the end of a text whose last UTF-8 character is cut short (found by the
+// urdf fuzz target): such text, and a NUL byte, are rejected before it is parsed, naming the byte.
+TEST(UrdfErrors, TextThatIsNotUtf8IsRejectedNamingTheByte) {
+  const std::string valid = robot_xml(revolute("j1", "a", "b") + revolute("j2", "b", "c"));
+  EXPECT_EQ(robot_from_urdf_text(valid + "<!-- \xc3\xa9 -->", "a", "c", "small.urdf").dof(), 2);
+  const std::string cut = valid + "\xd9";
+  EXPECT_THAT(urdf_error_of(cut, "a", "c"),
+              AllOf(HasSubstr("small.urdf"), HasSubstr("not valid UTF-8"),
+                    HasSubstr("byte " + std::to_string(valid.size() + 1))));
+  EXPECT_THAT(urdf_error_of(valid + "\xe2\x82", "a", "c"), HasSubstr("not valid UTF-8"));
+  EXPECT_THAT(urdf_error_of(std::string("<robot\0/>", 9), "", ""), HasSubstr("not valid UTF-8"));
+}
+
 // URDFs are often saved as .xml: load_robot recognises one by its content (XML), not its name.
 TEST(ShippedUrdf, AUrdfSavedUnderAnotherNameIsLoadedAsUrdf) {
   const std::filesystem::path copy =
