@@ -6,6 +6,7 @@ add_executable(screwik
   compare_command.cpp
   robot_option.cpp
   number_list.cpp
+  log_goal_flags.cpp
   target_pose.cpp
   json_values.cpp
   solver_flags.cpp

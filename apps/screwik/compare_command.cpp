@@ -9,6 +9,7 @@
 #include "comparison.hpp"
 #include "comparison_plot.hpp"
 #include "comparison_report.hpp"
+#include "log_goal_flags.hpp"
 #include "machine_description.hpp"
 #include "number_list.hpp"
 #include "progress_bar.hpp"
@@ -27,8 +28,8 @@ namespace {
 // The peer every comparison is measured against when it is built: KDL's joint-limited
 // Newton–Raphson, the solver of TRAC-IK's published baseline.
 constexpr char kPeer[] = "kdl-nr-jl";
-// NR_JL takes only the pose; for position and orientation goals the peer is KDL's LMA with the
-// task-space weights of the goal (as TRAC-IK's users ask KDL for a position).
+// NR_JL takes only the pose; for position, orientation and weighted goals the peer is KDL's LMA
+// with the task-space weights of the goal (as TRAC-IK's users ask KDL for a position).
 constexpr char kGoalPeer[] = "kdl-lma";
 // Compared by default after the default chain, when registered: screwik's own backends
 // (backends/native/), then the fastest backend of each peer library (README, "Backends").
@@ -46,20 +47,30 @@ struct CompareOptions {
   std::string format = "table";
   std::string plot;
   bool orthonormalize = false;
+  LogGoalFlags log_goal;
   SolverFlags solver;
 };
 
-// The peer of a goal: NR_JL for the pose, LMA for a position or an orientation, none for an axis.
+// The peer of a goal: NR_JL for the pose, LMA for a position, an orientation or weights, none for
+// an axis or bounds.
 const char* peer_of(GoalKind goal) {
   if (goal == GoalKind::kPose) return kPeer;
-  return goal == GoalKind::kAxis ? "" : kGoalPeer;
+  return goal == GoalKind::kAxis || goal == GoalKind::kBounded ? "" : kGoalPeer;
+}
+
+// Whether a default backend takes the goal: coordinate descent does not take bounded and weighted
+// goals (goal.hpp).
+bool takes_goal(const std::string& backend, GoalKind goal) {
+  const bool coordinate_descent = backend == "ccd" || backend == "iccd" || backend == "niccd";
+  return !coordinate_descent || (goal != GoalKind::kBounded && goal != GoalKind::kWeighted);
 }
 
 std::vector<std::string> default_backends(GoalKind goal) {
   const BackendRegistry& registry = BackendRegistry::global();
   std::vector<std::string> names = {default_solver_chain()};
   for (const char* name : kDefaultBackends) {
-    if (registry.contains(name) && std::find(names.begin(), names.end(), name) == names.end()) {
+    if (registry.contains(name) && takes_goal(name, goal) &&
+        std::find(names.begin(), names.end(), name) == names.end()) {
       names.emplace_back(name);
     }
   }
@@ -116,14 +127,20 @@ int run_compare(const CompareOptions& options) {
     targets = random_targets(robot, count, options.solver.random_seed, start);
     const Eigen::Vector3d axis =
         options.axis.empty() ? Eigen::Vector3d::UnitZ() : parse_unit_vector(options.axis, "--axis");
-    if (goal != GoalKind::kPose) {
+    const std::optional<GoalKind> log_goal = options.log_goal.kind();
+    if (goal == GoalKind::kBounded || goal == GoalKind::kWeighted) {
+      for (Target& target : targets) target.goal = options.log_goal.make(goal, target.pose);
+    } else if (log_goal) {
+      throw InputError(std::string(*log_goal == GoalKind::kBounded ? "--bounds" : "--weights") +
+                       " goes with --goal " + to_string(*log_goal));
+    } else if (goal != GoalKind::kPose) {
       for (Target& target : targets) target.goal = Goal::met_by(goal, target.pose, axis);
     }
   } else {
-    if (goal != GoalKind::kPose || !options.axis.empty()) {
+    if (goal != GoalKind::kPose || !options.axis.empty() || options.log_goal.kind()) {
       throw InputError(
-          "--goal and --axis go with random targets (--targets N); a targets file "
-          "gives each target's goal by its fields");
+          "--goal, --axis, --bounds and --weights go with random targets (--targets N); a "
+          "targets file gives each target's goal by its fields");
     }
     targets = read_target_file(options.targets, robot, options.orthonormalize).targets;
     fill_missing_seeds(robot, targets, options.solver.random_seed, start);
@@ -187,16 +204,19 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   command->add_option("--backends", options->backends,
                       "comma-separated backends or chains a+b (default: " + default_solver_chain() +
                           ", every native backend, nlopt-lbfgs, ceres-lm and kdl-nr-jl when "
-                          "built; kdl-lma instead of kdl-nr-jl for position and orientation "
-                          "goals, neither for axis goals)");
+                          "built; kdl-lma instead of kdl-nr-jl for position, orientation and "
+                          "weighted goals, neither for axis and bounded goals; no coordinate "
+                          "descent for bounded and weighted goals)");
   command
       ->add_option("--goal", options->goal,
-                   "the goal of the random targets, from FK(q): pose, position, orientation or "
-                   "axis (position and the --axis tool axis along its direction at q)")
-      ->check(CLI::IsMember({"pose", "position", "orientation", "axis"}))
+                   "the goal of the random targets, from FK(q): pose, position, orientation, "
+                   "axis (position and the --axis tool axis along its direction at q), bounded "
+                   "(--bounds) or weighted (--weights)")
+      ->check(CLI::IsMember({"pose", "position", "orientation", "axis", "bounded", "weighted"}))
       ->capture_default_str();
   command->add_option("--axis", options->axis,
                       "with --goal axis: the tool-frame unit axis \"ax ay az\" (default 0 0 1)");
+  options->log_goal.add_to(*command);
   command->add_option("--start", options->start, "initial guesses: nominal (mid-limits) or random")
       ->check(CLI::IsMember({"nominal", "random"}))
       ->capture_default_str();

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "json_values.hpp"
+#include "log_goal_flags.hpp"
 #include "number_list.hpp"
 #include "progress_bar.hpp"
 #include "robot_option.hpp"
@@ -39,6 +40,7 @@ struct SolveCommandOptions {
   bool trace = false;
   bool orthonormalize = false;
   bool all = false;
+  LogGoalFlags log_goal;
   SolverFlags solver;
 };
 
@@ -153,14 +155,15 @@ class ResultsWriter {
   bool first_ = true;
 };
 
-// The goal of a one-off solve: --goal, or the one its flags make (--pose: pose; --position with
-// --direction: axis; --position alone: position). Throws InputError when a flag does not go with
-// the goal.
+// The goal of a one-off solve: --goal, or the one its flags make (--pose: pose, bounded with
+// --bounds, weighted with --weights; --position with --direction: axis; --position alone:
+// position). Throws InputError when a flag does not go with the goal.
 GoalKind one_off_goal(const SolveCommandOptions& options) {
   const bool pose = !options.pose.empty(), position = !options.position.empty(),
              axis = !options.axis.empty(), direction = !options.direction.empty();
+  const std::optional<GoalKind> log_goal = options.log_goal.kind();
   const GoalKind goal = !options.goal.empty() ? *parse_goal_kind(options.goal)
-                        : pose                ? GoalKind::kPose
+                        : pose                ? log_goal.value_or(GoalKind::kPose)
                         : direction || axis   ? GoalKind::kAxis
                                               : GoalKind::kPosition;
   const std::string named = std::string("--goal ") + to_string(goal);
@@ -173,6 +176,8 @@ GoalKind one_off_goal(const SolveCommandOptions& options) {
   switch (goal) {
     case GoalKind::kPose:
     case GoalKind::kOrientation:
+    case GoalKind::kBounded:
+    case GoalKind::kWeighted:
       require(pose, "--pose \"x y z qw qx qy qz\"");
       refuse(position, "--position");
       break;
@@ -190,13 +195,17 @@ GoalKind one_off_goal(const SolveCommandOptions& options) {
     refuse(axis, "--axis");
     refuse(direction, "--direction");
   }
+  if (goal != GoalKind::kBounded && goal != GoalKind::kWeighted && log_goal) {
+    refuse(true, *log_goal == GoalKind::kBounded ? "--bounds" : "--weights");
+  }
   return goal;
 }
 
 // The one target of a one-off solve.
 Target one_off_target(const SolveCommandOptions& options, GoalKind goal) {
   Target target{Eigen::Matrix4d::Identity(), std::nullopt, std::nullopt};
-  if (goal == GoalKind::kPose || goal == GoalKind::kOrientation) {
+  if (goal == GoalKind::kPose || goal == GoalKind::kOrientation || goal == GoalKind::kBounded ||
+      goal == GoalKind::kWeighted) {
     const std::vector<double> values = parse_number_list(options.pose, "--pose");
     const AcceptedPose accepted = pose_from_position_quaternion(values, options.orthonormalize);
     target.pose = accepted.pose;
@@ -208,6 +217,8 @@ Target one_off_target(const SolveCommandOptions& options, GoalKind goal) {
     if (goal == GoalKind::kOrientation) {
       target.goal = Goal::orientation(accepted.pose.topLeftCorner<3, 3>());
       target.pose = target.goal->pose();
+    } else if (goal != GoalKind::kPose) {
+      target.goal = options.log_goal.make(goal, accepted.pose);
     }
     return target;
   }
@@ -234,9 +245,10 @@ int run_solve(const SolveCommandOptions& options) {
         "--seed goes with --pose or --position; a targets file gives each target's "
         "\"seed\"");
   }
-  if (!one_off && (!options.goal.empty() || !options.axis.empty() || !options.direction.empty())) {
+  if (!one_off && (!options.goal.empty() || !options.axis.empty() || !options.direction.empty() ||
+                   options.log_goal.kind())) {
     throw InputError(
-        "--goal, --axis and --direction go with a one-off solve (--pose or "
+        "--goal, --axis, --direction, --bounds and --weights go with a one-off solve (--pose or "
         "--position); a targets file gives each target's goal by its fields");
   }
   const Robot robot = options.robot.load();
@@ -317,9 +329,10 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   command
       ->add_option("--goal", options->goal,
                    "one-off goal: pose (--pose), position (--position), orientation (the --pose "
-                   "quaternion; its position ignored) or axis (--position, --axis, --direction); "
-                   "default: the one the flags make")
-      ->check(CLI::IsMember({"pose", "position", "orientation", "axis"}));
+                   "quaternion; its position ignored), axis (--position, --axis, --direction), "
+                   "bounded (--pose, --bounds) or weighted (--pose, --weights); default: the one "
+                   "the flags make")
+      ->check(CLI::IsMember({"pose", "position", "orientation", "axis", "bounded", "weighted"}));
   command->add_option("--position", options->position,
                       "a position goal \"x y z\" (model units), or the position of an axis goal");
   command->add_option("--axis", options->axis,
@@ -327,6 +340,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   command->add_option(
       "--direction", options->direction,
       "axis goal: the base-frame unit direction \"dx dy dz\" the axis points along");
+  options->log_goal.add_to(*command);
   command->add_option("--seed", options->seed,
                       "with --pose: the initial guess \"q1 ... qn\" (default: mid-limits, 0 for "
                       "continuous joints)");

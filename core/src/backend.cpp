@@ -190,6 +190,9 @@ void SolveMonitor::fail(SolveStatus status, std::string_view message) {
   result_.elapsed_us = elapsed_us();
   result_.f = std::numeric_limits<double>::quiet_NaN();
   result_.err_rot = result_.err_pos = std::numeric_limits<double>::quiet_NaN();
+  // No solution: q is NaN, as a batch reports one (never the uninitialised values of a run that
+  // threw before writing q).
+  result_.q.setConstant(objective_.robot().dof(), std::numeric_limits<double>::quiet_NaN());
 }
 
 const std::string* SettingsReader::take(const char* key) {

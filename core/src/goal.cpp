@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "screwik/error.hpp"
@@ -21,7 +22,37 @@ void check_unit(const Eigen::Vector3d& v, const char* field) {
   }
 }
 
+const char* const kComponentNames[6] = {"x", "y", "z", "rx", "ry", "rz"};
+
+std::string component_field(const char* field, int k) {
+  return std::string("goal ") + field + "[" + std::to_string(k) + "] (" + kComponentNames[k] + ")";
+}
+
 }  // namespace
+
+const char* to_string(ErrorFrame frame) { return frame == ErrorFrame::kBase ? "base" : "tool"; }
+
+std::optional<ErrorFrame> parse_error_frame(std::string_view name) {
+  if (name == "tool") return ErrorFrame::kTool;
+  if (name == "base") return ErrorFrame::kBase;
+  return std::nullopt;
+}
+
+Vector6d log_pose_error(const Eigen::Matrix4d& pose, const Eigen::Matrix4d& goal,
+                        ErrorFrame frame) {
+  const Eigen::Matrix3d R = pose.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d R_e = goal.topLeftCorner<3, 3>();
+  const Eigen::Vector3d dp = pose.topRightCorner<3, 1>() - goal.topRightCorner<3, 1>();
+  Vector6d e;
+  if (frame == ErrorFrame::kTool) {
+    e.head<3>() = R_e.transpose() * dp;
+    e.tail<3>() = log_so3(R_e.transpose() * R);
+  } else {
+    e.head<3>() = dp;
+    e.tail<3>() = log_so3(R * R_e.transpose());
+  }
+  return e;
+}
 
 std::string unit_vector_problem(const Eigen::Vector3d& v) {
   if (std::abs(v.norm() - 1.0) <= kUnitVectorTolerance) return {};
@@ -38,9 +69,12 @@ double goal_angle(GoalKind kind, double err_rot) {
     case GoalKind::kOrientation:
       return rotation_angle(err_rot);
     case GoalKind::kAxis:
-      return 2.0 * std::asin(std::min(1.0, err_rot / 2.0));
+      return std::isnan(err_rot) ? err_rot : 2.0 * std::asin(std::min(1.0, err_rot / 2.0));
     case GoalKind::kPosition:
       return 0.0;
+    case GoalKind::kBounded:
+    case GoalKind::kWeighted:
+      return rotation_angle(err_rot);
   }
   return rotation_angle(err_rot);
 }
@@ -55,13 +89,17 @@ const char* to_string(GoalKind kind) {
       return "orientation";
     case GoalKind::kAxis:
       return "axis";
+    case GoalKind::kBounded:
+      return "bounded";
+    case GoalKind::kWeighted:
+      return "weighted";
   }
   return "pose";
 }
 
 std::optional<GoalKind> parse_goal_kind(std::string_view name) {
-  for (GoalKind kind :
-       {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation, GoalKind::kAxis}) {
+  for (GoalKind kind : {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation,
+                        GoalKind::kAxis, GoalKind::kBounded, GoalKind::kWeighted}) {
     if (name == to_string(kind)) return kind;
   }
   return std::nullopt;
@@ -98,6 +136,55 @@ Goal Goal::axis(const Eigen::Vector3d& position, const Eigen::Vector3d& tool_axi
   return Goal(GoalKind::kAxis, pose, tool_axis, base_direction);
 }
 
+Goal Goal::bounded(const Eigen::Matrix4d& pose, const Vector6d& bounds, ErrorFrame frame) {
+  check_target_pose(pose);
+  constexpr double kFree = std::numeric_limits<double>::infinity();
+  Goal goal(GoalKind::kBounded, pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  for (int k = 0; k < 6; ++k) {
+    if (!(bounds[k] >= 0.0)) {
+      std::ostringstream out;
+      out << component_field("bounds", k) << " must be >= 0 or inf (free), got " << bounds[k];
+      throw InputError(out.str());
+    }
+    goal.weights_[k] = bounds[k] == kFree ? 0.0 : 1.0;
+  }
+  if (goal.weights_.isZero()) {
+    throw InputError("goal bounds leave every component free (inf): nothing to solve for");
+  }
+  goal.bounds_ = bounds;
+  goal.frame_ = frame;
+  return goal;
+}
+
+Goal Goal::weighted(const Eigen::Matrix4d& pose, const Vector6d& weights, ErrorFrame frame) {
+  check_target_pose(pose);
+  Goal goal(GoalKind::kWeighted, pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  for (int k = 0; k < 6; ++k) {
+    if (!(weights[k] >= 0.0) || !std::isfinite(weights[k])) {
+      std::ostringstream out;
+      out << component_field("weights", k) << " must be a finite number >= 0, got " << weights[k];
+      throw InputError(out.str());
+    }
+    goal.bounds_[k] = weights[k] > 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  }
+  if (weights.isZero()) {
+    throw InputError("goal weights are all 0: nothing to solve for");
+  }
+  goal.weights_ = weights;
+  goal.frame_ = frame;
+  return goal;
+}
+
+bool Goal::constrains_position() const {
+  if (uses_log_error()) return (weights_.head<3>().array() > 0.0).any();
+  return kind_ != GoalKind::kOrientation;
+}
+
+bool Goal::constrains_rotation() const {
+  if (uses_log_error()) return (weights_.tail<3>().array() > 0.0).any();
+  return kind_ != GoalKind::kPosition;
+}
+
 Goal Goal::met_by(GoalKind kind, const Eigen::Matrix4d& pose, const Eigen::Vector3d& tool_axis) {
   const Eigen::Matrix3d R = pose.topLeftCorner<3, 3>();
   const Eigen::Vector3d P = pose.topRightCorner<3, 1>();
@@ -111,6 +198,10 @@ Goal Goal::met_by(GoalKind kind, const Eigen::Matrix4d& pose, const Eigen::Vecto
     case GoalKind::kAxis:
       check_unit(tool_axis, "axis");
       return Goal::axis(P, tool_axis, (R * tool_axis).normalized());
+    case GoalKind::kBounded:
+    case GoalKind::kWeighted:
+      throw InputError(std::string("a '") + to_string(kind) +
+                       "' goal needs its bounds or weights: use Goal::bounded or Goal::weighted");
   }
   return Goal::pose(pose);
 }
@@ -126,6 +217,13 @@ PoseError Goal::error(const Eigen::Matrix4d& pose) const {
       return {(pose.topLeftCorner<3, 3>() - pose_.topLeftCorner<3, 3>()).norm(), 0.0};
     case GoalKind::kAxis:
       return {(pose.topLeftCorner<3, 3>() * tool_axis_ - base_direction_).norm(), position};
+    case GoalKind::kBounded:
+    case GoalKind::kWeighted: {
+      const Vector6d e = log_pose_error(pose, pose_, frame_);
+      const Vector6d excess =
+          (weights_.array() > 0.0).select((e.cwiseAbs() - bounds_).cwiseMax(0.0), Vector6d::Zero());
+      return {rotation_error_of_angle(excess.tail<3>().maxCoeff()), excess.head<3>().maxCoeff()};
+    }
   }
   return screwik::pose_error(pose, pose_);
 }

@@ -59,6 +59,17 @@ Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {
   return theta * w.normalized();
 }
 
+// J_r⁻¹(φ) = I + [φ]/2 + (1/θ² − (1 + cos θ)/(2θ sin θ))[φ]², θ = |φ| (Barfoot, State Estimation
+// for Robotics, eq. 7.77a with φ → −φ); the coefficient tends to 1/12 + θ²/720 as θ → 0.
+Eigen::Matrix3d so3_right_jacobian_inverse(const Eigen::Vector3d& phi) {
+  const double theta = phi.norm();
+  const Eigen::Matrix3d W = hat(phi);
+  const double c = theta < 1e-4 ? 1.0 / 12.0 + theta * theta / 720.0
+                                : 1.0 / (theta * theta) -
+                                      (1.0 + std::cos(theta)) / (2.0 * theta * std::sin(theta));
+  return Eigen::Matrix3d::Identity() + 0.5 * W + c * W * W;
+}
+
 // Rodrigues' formula and G(θ)v (paper eqs. 8–9) written out entry by entry for a unit ω: with
 // t = 1 − cos θ, R = cos θ·I + t·ωωᵀ + sin θ·[ω] and, since [ω]²v = ω(ω·v) − v,
 // G(θ)v = sin θ·v + t·ω×v + (θ − sin θ)(ω·v)ω. The hot path of forward kinematics: no 3×3 matrix

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "screwik/configuration_sampler.hpp"
@@ -19,6 +20,47 @@ const Vector6d& screw_of(const Workspace& ws, int i) {
 // dP/dθ_i = ω'_i × P + v'_i: the velocity of the tool point under the space screw S'_i.
 Eigen::Vector3d point_velocity(const Vector6d& s, const Eigen::Vector3d& p) {
   return s.head<3>().cross(p) + s.tail<3>();
+}
+
+// A bounded or weighted goal's residual at a pose and the maps from the space twist of a joint to
+// the derivative of e: ∂e_pos/∂θ_i = position_map Ṗ_i, ∂e_rot/∂θ_i = rotation_map ω'_i, with
+//   tool frame: position_map = R_eᵀ, rotation_map = J_r⁻¹(φ) Rᵀ (d(R_eᵀR) = R_eᵀR [Rᵀω']dθ);
+//   base frame: position_map = I,    rotation_map = J_l⁻¹(ψ)    (d(R R_eᵀ) = [ω'] R R_eᵀ dθ).
+struct LogErrorTerms {
+  Vector6d residual;  // ρ_k, position first
+  Vector6d slope;     // ∂ρ_k/∂e_k: √(w_k s_k) outside the bound, 0 inside it
+  Eigen::Matrix3d position_map, rotation_map;
+};
+
+LogErrorTerms log_error_terms(const Goal& goal, const Vector6d& sqrt_scaled_weights,
+                              const Eigen::Matrix4d& pose) {
+  LogErrorTerms t;
+  const Vector6d e = log_pose_error(pose, goal.pose(), goal.error_frame());
+  for (int k = 0; k < 6; ++k) {
+    // A bound of 0 has no kink (ρ_k = √(w_k s_k) e_k): its slope holds at e_k = 0 too.
+    const double outside = std::abs(e[k]) - goal.bounds()[k];
+    const bool active = outside > 0.0 || goal.bounds()[k] == 0.0;
+    t.slope[k] = active ? sqrt_scaled_weights[k] : 0.0;
+    t.residual[k] = active ? std::copysign(t.slope[k] * outside, e[k]) : 0.0;
+  }
+  const Eigen::Matrix3d R_e = goal.rotation();
+  if (goal.error_frame() == ErrorFrame::kTool) {
+    t.position_map = R_e.transpose();
+    t.rotation_map =
+        so3_right_jacobian_inverse(e.tail<3>()) * pose.topLeftCorner<3, 3>().transpose();
+  } else {
+    t.position_map.setIdentity();
+    t.rotation_map = so3_right_jacobian_inverse(e.tail<3>()).transpose();
+  }
+  return t;
+}
+
+// ∂ρ/∂θ_i of the joint with space screw s, the tool point at p (position first).
+Vector6d log_residual_column(const LogErrorTerms& t, const Vector6d& s, const Eigen::Vector3d& p) {
+  Vector6d column;
+  column.head<3>() = t.slope.head<3>().cwiseProduct(t.position_map * point_velocity(s, p));
+  column.tail<3>() = t.slope.tail<3>().cwiseProduct(t.rotation_map * s.head<3>());
+  return column;
 }
 
 }  // namespace
@@ -81,11 +123,19 @@ Objective::Objective(const Robot& robot, const Goal& goal, double lambda, int)
       rotation_target_.setZero();
       rotation_target_.col(0) = goal.base_direction();
       break;
+    case GoalKind::kBounded:
+    case GoalKind::kWeighted:
+      rotation_selector_.setZero();
+      rotation_target_.setZero();
+      break;
   }
   rotation_coupling_ = rotation_selector_ * rotation_target_.transpose();
   position_weight_ = goal.kind() == GoalKind::kPosition      ? 1.0
                      : goal.kind() == GoalKind::kOrientation ? 0.0
                                                              : lambda;
+  Vector6d scales;
+  scales << lambda, lambda, lambda, 1.0, 1.0, 1.0;
+  sqrt_scaled_weights_ = goal.weights().cwiseProduct(scales).cwiseSqrt();
 }
 
 double Objective::rotation_error_sq(const Workspace& ws) const {
@@ -98,16 +148,27 @@ double Objective::rotation_error_sq(const Workspace& ws) const {
     case GoalKind::kAxis:
       return (ws.pose.topLeftCorner<3, 3>() * goal_.tool_axis() - goal_.base_direction())
           .squaredNorm();
+    case GoalKind::kBounded:
+    case GoalKind::kWeighted:
+      return log_error_terms(goal_, sqrt_scaled_weights_, ws.pose).residual.tail<3>().squaredNorm();
   }
   return 0.0;
 }
 
 double Objective::position_error_sq(const Workspace& ws) const {
   if (goal_.kind() == GoalKind::kOrientation) return 0.0;
+  if (goal_.uses_log_error()) {
+    // Σ w_k max(0, |e_k| − b_k)² over x, y, z: ρ_k² without the scale λ.
+    return log_error_terms(goal_, sqrt_scaled_weights_, ws.pose).residual.head<3>().squaredNorm() /
+           lambda_;
+  }
   return (ws.pose.topRightCorner<3, 1>() - goal_.pose().topRightCorner<3, 1>()).squaredNorm();
 }
 
 double Objective::value(const Workspace& ws) const {
+  if (goal_.uses_log_error()) {
+    return log_error_terms(goal_, sqrt_scaled_weights_, ws.pose).residual.squaredNorm();
+  }
   return rotation_error_sq(ws) + position_weight_ * position_error_sq(ws);
 }
 
@@ -116,7 +177,21 @@ PoseError Objective::pose_error(const Workspace& ws) const { return goal_.error(
 // With G = R C = R A Bᵀ and a = ω'_i: ∂‖RA − B‖²/∂θ_i = −2 tr(Bᵀ[a]RA) = −2 tr([a]G) =
 // 4 a·vee(G) (pose: G = R R_eᵀ). This form stays accurate near the solution, where the trace form
 // of eqs. 34–35 cancels to rounding noise.
+// For a bounded or weighted goal ∂f/∂θ_i = 2 Σ_k ρ_k ∂ρ_k/∂θ_i = 2(a_rot·ω'_i + a_pos·Ṗ_i), with
+// a_rot = rotation_mapᵀ(slope ∘ ρ)_rot and a_pos = position_mapᵀ(slope ∘ ρ)_pos (LogErrorTerms).
 void Objective::gradient(const Workspace& ws, Eigen::Ref<Eigen::VectorXd> g, int first) const {
+  if (goal_.uses_log_error()) {
+    const LogErrorTerms t = log_error_terms(goal_, sqrt_scaled_weights_, ws.pose);
+    const Vector6d sloped = t.slope.cwiseProduct(t.residual);
+    const Eigen::Vector3d a_pos = t.position_map.transpose() * sloped.head<3>();
+    const Eigen::Vector3d a_rot = t.rotation_map.transpose() * sloped.tail<3>();
+    const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
+    for (Eigen::Index k = 0; k < g.size(); ++k) {
+      const Vector6d& s = screw_of(ws, first + static_cast<int>(k));
+      g[k] = 2.0 * (a_rot.dot(s.head<3>()) + a_pos.dot(point_velocity(s, p)));
+    }
+    return;
+  }
   const Eigen::Matrix3d G = ws.pose.topLeftCorner<3, 3>() * rotation_coupling_;
   const Eigen::Vector3d skew_G = vee(G);
   const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
@@ -134,6 +209,10 @@ void Objective::gradient(const Workspace& ws, Eigen::Ref<Eigen::VectorXd> g, int
 // For the pose these are eqs. 41, 42 and 47, 48 written with the space screws instead of the
 // per-joint frames.
 void Objective::hessian(const Workspace& ws, Eigen::Ref<Eigen::MatrixXd> H, int first) const {
+  if (goal_.uses_log_error()) {
+    throw std::logic_error(std::string("Objective::hessian: the '") + to_string(goal_.kind()) +
+                           "' goal has no Hessian (coordinate descent does not take it)");
+  }
   const Eigen::Matrix3d G = ws.pose.topLeftCorner<3, 3>() * rotation_coupling_;
   const double trace_G = G.trace();
   const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
@@ -158,6 +237,13 @@ void Objective::hessian(const Workspace& ws, Eigen::Ref<Eigen::MatrixXd> H, int 
 
 void Objective::residual(const Workspace& ws, Vector12d& r) const {
   const Eigen::Matrix3d R = ws.pose.topLeftCorner<3, 3>();
+  if (goal_.uses_log_error()) {
+    const LogErrorTerms t = log_error_terms(goal_, sqrt_scaled_weights_, ws.pose);
+    r.head<3>() = t.residual.tail<3>();
+    r.segment<6>(3).setZero();
+    r.tail<3>() = t.residual.head<3>();
+    return;
+  }
   switch (goal_.kind()) {
     case GoalKind::kPose:
     case GoalKind::kOrientation: {
@@ -172,6 +258,9 @@ void Objective::residual(const Workspace& ws, Vector12d& r) const {
       r.head<3>() = R * goal_.tool_axis() - goal_.base_direction();
       r.segment<6>(3).setZero();
       break;
+    case GoalKind::kBounded:
+    case GoalKind::kWeighted:
+      break;
   }
   r.tail<3>() = std::sqrt(position_weight_) *
                 (ws.pose.topRightCorner<3, 1>() - goal_.pose().topRightCorner<3, 1>());
@@ -181,6 +270,16 @@ void Objective::residual_jacobian(const Workspace& ws, Eigen::Ref<ResidualJacobi
   const Eigen::Matrix3d R = ws.pose.topLeftCorner<3, 3>();
   const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
   const Eigen::Vector3d tool_axis = R * goal_.tool_axis();
+  if (goal_.uses_log_error()) {
+    const LogErrorTerms t = log_error_terms(goal_, sqrt_scaled_weights_, ws.pose);
+    for (int i = 0; i < ws.dof(); ++i) {
+      const Vector6d column = log_residual_column(t, screw_of(ws, i), p);
+      J.block<3, 1>(0, i) = column.tail<3>();
+      J.block<6, 1>(3, i).setZero();
+      J.block<3, 1>(9, i) = column.head<3>();
+    }
+    return;
+  }
   const double sqrt_weight = std::sqrt(position_weight_);
   const GoalKind kind = goal_.kind();
   for (int i = 0; i < ws.dof(); ++i) {
@@ -196,6 +295,14 @@ void Objective::residual_jacobian(const Workspace& ws, Eigen::Ref<ResidualJacobi
     }
     J.block<3, 1>(9, i) = sqrt_weight * point_velocity(s, p);
   }
+}
+
+void Objective::log_residual(const Workspace& ws, Vector6d& r,
+                             Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J) const {
+  const LogErrorTerms t = log_error_terms(goal_, sqrt_scaled_weights_, ws.pose);
+  const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
+  r = t.residual;
+  for (int i = 0; i < ws.dof(); ++i) J.col(i) = log_residual_column(t, screw_of(ws, i), p);
 }
 
 double Objective::value(const Eigen::Ref<const Eigen::VectorXd>& q, Workspace& ws) const {

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "located_json.hpp"
 #include "screwik/error.hpp"
@@ -48,6 +50,34 @@ Eigen::Vector3d parse_vector3(const json& value, const std::string& where) {
   return v;
 }
 
+// Six per-component values [x, y, z, rx, ry, rz] of bounds (null or "inf": free) or weights.
+Vector6d parse_components(const json& value, bool bounds, const std::string& where) {
+  const char* shape = bounds ? " must be an array of 6 bounds [bx, by, bz, brx, bry, brz] (null or "
+                               "\"inf\": free)"
+                             : " must be an array of 6 weights [wx, wy, wz, wrx, wry, wrz]";
+  if (!value.is_array() || value.size() != 6) throw InputError(where + shape);
+  Vector6d v;
+  for (std::size_t k = 0; k < 6; ++k) {
+    const json& item = value[k];
+    const std::string item_where = where + "[" + std::to_string(k) + "]";
+    if (bounds && (item.is_null() || (item.is_string() && item.get<std::string>() == "inf"))) {
+      v[static_cast<Eigen::Index>(k)] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const double x = finite_number(item, item_where);
+    if (x < 0.0) throw InputError(item_where + " must be >= 0, got " + item.dump());
+    v[static_cast<Eigen::Index>(k)] = x;
+  }
+  return v;
+}
+
+ErrorFrame parse_frame(const json& value, const std::string& where) {
+  const std::optional<ErrorFrame> frame =
+      value.is_string() ? parse_error_frame(value.get<std::string>()) : std::nullopt;
+  if (!frame) throw InputError(where + " must be \"tool\" or \"base\", got " + value.dump());
+  return *frame;
+}
+
 Eigen::Vector3d parse_unit_vector(const json& value, const std::string& where) {
   const Eigen::Vector3d v = parse_vector3(value, where);
   if (const std::string problem = unit_vector_problem(v); !problem.empty()) {
@@ -77,6 +107,22 @@ GoalKind goal_kind_of_fields(const json& t, const std::string& where) {
   const bool pose = t.contains("pose"), position = t.contains("position"),
              rotation = t.contains("rotation"), axis = t.contains("axis"),
              direction = t.contains("direction");
+  const bool bounds = t.contains("bounds"), weights = t.contains("weights");
+  if (t.contains("bounds_frame") && !bounds) {
+    throw InputError(where + ": field 'bounds_frame' goes with 'bounds'");
+  }
+  if (t.contains("weights_frame") && !weights) {
+    throw InputError(where + ": field 'weights_frame' goes with 'weights'");
+  }
+  if ((bounds || weights) && !pose) {
+    throw InputError(where + ": field '" + (bounds ? "bounds" : "weights") +
+                     "' goes with 'pose' (the pose the bounded or weighted goal is around)");
+  }
+  if (bounds && weights) {
+    throw InputError(where +
+                     ": fields 'bounds' and 'weights' do not go together (a goal is bounded or "
+                     "weighted)");
+  }
   if (pose) {
     for (const char* field : {"position", "rotation", "axis", "direction"}) {
       if (t.contains(field)) {
@@ -84,7 +130,7 @@ GoalKind goal_kind_of_fields(const json& t, const std::string& where) {
                          "' does not go with 'pose' (a pose target is the whole pose)");
       }
     }
-    return GoalKind::kPose;
+    return bounds ? GoalKind::kBounded : weights ? GoalKind::kWeighted : GoalKind::kPose;
   }
   if (axis || direction) {
     for (const char* field : {"position", "axis", "direction"}) {
@@ -128,18 +174,39 @@ Eigen::VectorXd parse_seed(const json& value, const Robot& robot, const std::str
 
 json vector_json(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
 
+json pose_json(const Eigen::Matrix4d& pose) {
+  json rows = json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({pose(r, 0), pose(r, 1), pose(r, 2), pose(r, 3)});
+  return rows;
+}
+
+// Bounds or weights, a free bound (+inf) written as null.
+json components_json(const Vector6d& v) {
+  json out = json::array();
+  for (int k = 0; k < 6; ++k) {
+    if (std::isinf(v[k])) {
+      out.push_back(nullptr);
+    } else {
+      out.push_back(v[k]);
+    }
+  }
+  return out;
+}
+
 // A target's goal fields, in the form read_target_file reads back.
 json goal_to_json(const Target& target) {
   const Goal goal = target.goal_to_reach();
   switch (goal.kind()) {
-    case GoalKind::kPose: {
-      json pose = json::array();
-      for (int r = 0; r < 4; ++r) {
-        pose.push_back(
-            {target.pose(r, 0), target.pose(r, 1), target.pose(r, 2), target.pose(r, 3)});
-      }
-      return {{"pose", std::move(pose)}};
-    }
+    case GoalKind::kPose:
+      return {{"pose", pose_json(target.pose)}};
+    case GoalKind::kBounded:
+      return {{"pose", pose_json(goal.pose())},
+              {"bounds", components_json(goal.bounds())},
+              {"bounds_frame", to_string(goal.error_frame())}};
+    case GoalKind::kWeighted:
+      return {{"pose", pose_json(goal.pose())},
+              {"weights", components_json(goal.weights())},
+              {"weights_frame", to_string(goal.error_frame())}};
     case GoalKind::kPosition:
       return {{"position", vector_json(goal.position())}};
     case GoalKind::kOrientation: {
@@ -193,13 +260,14 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
     if (!t.is_object()) throw InputError(where + " must be an object with 'pose' (and 'seed')");
     for (const auto& item : t.items()) {
       bool known = false;
-      for (const char* key :
-           {"pose", "position", "rotation", "axis", "direction", "goal", "seed"}) {
+      for (const char* key : {"pose", "position", "rotation", "axis", "direction", "bounds",
+                              "bounds_frame", "weights", "weights_frame", "goal", "seed"}) {
         known = known || item.key() == key;
       }
       if (!known) {
         throw InputError(where + ": unknown key '" + item.key() +
-                         "' (allowed: pose, position, rotation, axis, direction, goal, seed)");
+                         "' (allowed: pose, position, rotation, axis, direction, bounds, "
+                         "bounds_frame, weights, weights_frame, goal, seed)");
       }
     }
     const GoalKind kind = goal_kind_of_fields(t, where);
@@ -209,8 +277,8 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
           stated.is_string() ? parse_goal_kind(stated.get<std::string>()) : std::nullopt;
       if (!parsed) {
         throw InputError(where +
-                         ": 'goal' must be \"pose\", \"position\", \"orientation\" or "
-                         "\"axis\", got " +
+                         ": 'goal' must be \"pose\", \"position\", \"orientation\", \"axis\", "
+                         "\"bounded\" or \"weighted\", got " +
                          stated.dump());
       }
       if (*parsed != kind) {
@@ -219,7 +287,7 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
       }
     }
     AcceptedPose accepted{Eigen::Matrix4d::Identity(), 0.0};
-    if (kind == GoalKind::kPose) {
+    if (kind == GoalKind::kPose || kind == GoalKind::kBounded || kind == GoalKind::kWeighted) {
       accepted =
           accept_target_pose(parse_pose(t["pose"], where + ": 'pose'"), orthonormalize, where);
     } else if (kind == GoalKind::kOrientation) {
@@ -237,6 +305,20 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
       target.goal = Goal::position(accepted.pose.topRightCorner<3, 1>());
     } else if (kind == GoalKind::kOrientation) {
       target.goal = Goal::orientation(accepted.pose.topLeftCorner<3, 3>());
+    } else if (kind == GoalKind::kBounded || kind == GoalKind::kWeighted) {
+      const bool bounded = kind == GoalKind::kBounded;
+      const char* field = bounded ? "bounds" : "weights";
+      const std::string frame_field = std::string(field) + "_frame";
+      const Vector6d components = parse_components(t[field], bounded, where + ": '" + field + "'");
+      const ErrorFrame frame = t.contains(frame_field)
+                                   ? parse_frame(t[frame_field], where + ": '" + frame_field + "'")
+                                   : ErrorFrame::kTool;
+      try {
+        target.goal = bounded ? Goal::bounded(accepted.pose, components, frame)
+                              : Goal::weighted(accepted.pose, components, frame);
+      } catch (const InputError& e) {
+        throw InputError(where + ": " + e.what());
+      }
     } else if (kind == GoalKind::kAxis) {
       target.goal = Goal::axis(accepted.pose.topRightCorner<3, 1>(),
                                parse_unit_vector(t["axis"], where + ": 'axis'"),

@@ -4,11 +4,16 @@
 // FK against the goal's own test.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "screwik/backends.hpp"
+#include "screwik/lie_group.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/registry.hpp"
@@ -87,6 +92,50 @@ TEST_F(GoalCommand, OneOffSolvesMeetTheirGoal) {
   }
 }
 
+// --bounds and --weights with --pose: the goal each flag makes, met by FK of the answer.
+TEST_F(GoalCommand, OneOffBoundedAndWeightedSolvesMeetTheirGoal) {
+  const Eigen::Matrix4d T =
+      forward_kinematics(robot_, (Eigen::VectorXd(6) << 0.3, -1.0, 1.2, 0.4, -0.9, 0.7).finished());
+  // The pose turned by 1 rad about the tool's z: reachable only with that rotation free.
+  Eigen::Matrix4d turned = T;
+  turned.topLeftCorner<3, 3>() = T.topLeftCorner<3, 3>() * exp_so3(Eigen::Vector3d(0, 0, 1.0));
+  const Eigen::Quaterniond quaternion(Eigen::Matrix3d(turned.topLeftCorner<3, 3>()));
+  char pose[256];
+  std::snprintf(pose, sizeof pose, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g", turned(0, 3),
+                turned(1, 3), turned(2, 3), quaternion.w(), quaternion.x(), quaternion.y(),
+                quaternion.z());
+  const Vector6d free_yaw_bounds =
+      (Vector6d() << 0, 0, 0, 0, 0, std::numeric_limits<double>::infinity()).finished();
+  const Vector6d free_yaw_weights = (Vector6d() << 1, 1, 1, 1, 1, 0).finished();
+  for (const auto& [flags, goal] : std::vector<std::pair<std::vector<std::string>, Goal>>{
+           {{"--bounds", "0 0 0 0 0 inf"}, Goal::bounded(turned, free_yaw_bounds)},
+           {{"--goal", "weighted", "--weights", "1,1,1,1,1,0"},
+            Goal::weighted(turned, free_yaw_weights)}}) {
+    const std::filesystem::path output = test_directory() / "log_goal.json";
+    std::vector<std::string> arguments = {"solve", "--robot",  "ur5",          "--pose",
+                                          pose,    "--output", output.string()};
+    arguments.insert(arguments.end(), flags.begin(), flags.end());
+    const ProcessResult run = run_screwik(arguments);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json result = json::parse(read_file(output)).at("results").at(0);
+    EXPECT_EQ(result.at("goal"), to_string(goal.kind()));
+    ASSERT_EQ(result.at("status"), "converged") << run.out;
+    expect_meets(goal, q_of(result));
+  }
+  // The same pose as a full pose goal: reached too (the arm has the turn), but not the pose
+  // turned by 1 rad about the base's x with only tool yaw free.
+  Eigen::Matrix4d tilted = T;
+  tilted.topLeftCorner<3, 3>() = exp_so3(Eigen::Vector3d(1.0, 0, 0)) * T.topLeftCorner<3, 3>();
+  tilted.topRightCorner<3, 1>() = Eigen::Vector3d(5000, 0, 0);
+  const Eigen::Quaterniond q_tilted(Eigen::Matrix3d(tilted.topLeftCorner<3, 3>()));
+  std::snprintf(pose, sizeof pose, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g", tilted(0, 3),
+                tilted(1, 3), tilted(2, 3), q_tilted.w(), q_tilted.x(), q_tilted.y(), q_tilted.z());
+  const ProcessResult unreachable =
+      run_screwik({"solve", "--robot", "ur5", "--pose", pose, "--bounds", "1 1 1 0 0 inf",
+                   "--max-restarts", "2"});
+  EXPECT_EQ(unreachable.exit_code, 3) << unreachable.out;
+}
+
 TEST_F(GoalCommand, TargetsFileOfEveryGoalGivesEachResultItsGoal) {
   std::mt19937_64 rng(3);
   std::vector<Goal> goals;
@@ -147,6 +196,19 @@ TEST_F(GoalCommand, FlagsThatDoNotGoWithTheGoalAreErrorsNamingThem) {
       {{"--position", "1 2"}, "--position"},
       {{"--goal", "sideways", "--position", "1 2 3"}, "--goal"},
       {{"--pose", "1 2 3 1 0 0 0", "--direction", "0 0 1"}, "--direction"},
+      {{"--pose", "1 2 3 1 0 0 0", "--bounds", "1 1 1 0 0"}, "6 numbers"},
+      {{"--pose", "1 2 3 1 0 0 0", "--bounds", "1 1 -1 0 0 0"}, "--bounds: value 3"},
+      {{"--pose", "1 2 3 1 0 0 0", "--bounds", "1 1 1 0 0 nan"}, "--bounds: value 6"},
+      {{"--pose", "1 2 3 1 0 0 0", "--weights", "1 1 1 1 1 inf"}, "--weights: value 6"},
+      {{"--pose", "1 2 3 1 0 0 0", "--bounds", "1 1 1 0 0 0", "--weights", "1 1 1 1 1 1"},
+       "--bounds and --weights"},
+      {{"--pose", "1 2 3 1 0 0 0", "--goal", "bounded"}, "--bounds"},
+      {{"--pose", "1 2 3 1 0 0 0", "--goal", "pose", "--weights", "1 1 1 1 1 0"}, "--weights"},
+      {{"--pose", "1 2 3 1 0 0 0", "--bounds-frame", "base"}, "--bounds-frame goes with"},
+      {{"--pose", "1 2 3 1 0 0 0", "--bounds", "1 1 1 0 0 0", "--bounds-frame", "world"},
+       "--bounds-frame"},
+      {{"--position", "1 2 3", "--bounds", "1 1 1 0 0 0"}, "--bounds"},
+      {{"--pose", "1 2 3 1 0 0 0", "--weights", "0 0 0 0 0 0"}, "all 0"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> arguments = {"solve", "--robot", "ur5"};
@@ -176,6 +238,25 @@ TEST_F(GoalCommand, CompareTakesTheGoalOfRandomTargetsAndItsPeer) {
   for (const json& backend : doc.at("backends")) {
     EXPECT_EQ(backend.at("successes"), 20) << backend.at("name");
   }
+  // A free yaw about the tool's z, bounded and weighted (LMA takes weights, in the goal's frame).
+  for (const auto& flags : std::vector<std::vector<std::string>>{
+           {"--goal", "bounded", "--bounds", "0 0 0 0 0 inf", "--backends", "lm,nr"},
+           {"--goal", "weighted", "--weights", "1 1 1 1 1 0", "--backends", "lm,kdl-lma"}}) {
+    std::vector<std::string> arguments = {"compare", "--robot",  "ur5", "--targets",
+                                          "20",      "--format", "json"};
+    arguments.insert(arguments.end(), flags.begin(), flags.end());
+    const ProcessResult log_goal = run_screwik(arguments);
+    ASSERT_EQ(log_goal.exit_code, 0) << log_goal.err;
+    const json report = json::parse(log_goal.out);
+    EXPECT_EQ(report.at("goal"), flags[1]);
+    for (const json& backend : report.at("backends")) {
+      EXPECT_GE(backend.at("successes").get<int>(), 19) << backend.at("name") << " " << flags[1];
+    }
+  }
+  const ProcessResult no_bounds = run_screwik(
+      {"compare", "--robot", "ur5", "--targets", "5", "--goal", "bounded", "--backends", "lm"});
+  EXPECT_EQ(no_bounds.exit_code, 1);
+  EXPECT_NE(no_bounds.err.find("--bounds"), std::string::npos) << no_bounds.err;
   // NR_JL solves only poses: every target fails as invalid_input, never as a success.
   const ProcessResult nr_jl = run_screwik({"compare", "--robot", "ur5", "--targets", "5", "--goal",
                                            "axis", "--backends", "kdl-nr-jl", "--format", "json"});

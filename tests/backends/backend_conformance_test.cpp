@@ -68,9 +68,10 @@ INSTANTIATE_TEST_SUITE_P(Builtin, JointLimitsTest,
 // on the compiler's last bits (clang -O1 missed one ccd axis goal that g++ reaches): one miss on
 // the other goals (two for the pure coordinate descents), and on the full pose, where 20 restarts
 // of 1,000 sweeps do not always reach 1e-5, the observed counts minus 3 (ccd 15 on ur5, 12 on
-// stanford; iccd 16, 12; KDL's LMA 19 on stanford).
+// stanford; iccd 16, 12; KDL's LMA 19 on stanford, and 18 of its weighted goals there).
 int min_goal_successes(const std::string& backend, GoalKind goal, const std::string& robot) {
   if (backend == "lm") return 20;
+  if (backend == "kdl-lma" && robot == "stanford" && goal == GoalKind::kWeighted) return 15;
   if (goal != GoalKind::kPose) return backend == "ccd" || backend == "iccd" ? 18 : 19;
   if (backend == "ccd") return robot == "ur5" ? 12 : 9;
   if (backend == "iccd") return robot == "ur5" ? 13 : 9;
@@ -86,20 +87,25 @@ std::vector<GoalCase> goal_cases() {
     int max_iterations;
     std::vector<GoalKind> goals;
   };
-  const std::vector<GoalKind> every = {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation,
-                                       GoalKind::kAxis};
+  const std::vector<GoalKind> sinusoidal = {GoalKind::kPose, GoalKind::kPosition,
+                                            GoalKind::kOrientation, GoalKind::kAxis};
+  std::vector<GoalKind> every = sinusoidal;
+  every.push_back(GoalKind::kBounded);
+  every.push_back(GoalKind::kWeighted);
   const std::vector<Claim> claims = {
       {"lm", 100, every},
       {"nr", 100, every},
-      {"ccd", 1000, every},
-      {"iccd", 1000, every},
-      {"niccd", 200, every},
+      {"ccd", 1000, sinusoidal},
+      {"iccd", 1000, sinusoidal},
+      {"niccd", 200, sinusoidal},
       {"ceres-lm", 200, every},
       {"ceres-dogleg", 200, every},
       {"nlopt-lbfgs", 1000, every},
       {"nlopt-slsqp", 1000, every},
       {"nlopt-tnewton", 1000, every},
-      {"kdl-lma", 300, {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation}},
+      {"kdl-lma",
+       300,
+       {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation, GoalKind::kWeighted}},
       {"kdl-nr-jl", 300, {GoalKind::kPose}}};
   std::vector<GoalCase> cases;
   for (const Claim& claim : claims) {
@@ -118,9 +124,16 @@ INSTANTIATE_TEST_SUITE_P(Builtin, GoalsTest, ::testing::ValuesIn(registered(goal
 INSTANTIATE_TEST_SUITE_P(Builtin, UnsupportedGoalTest,
                          ::testing::ValuesIn(registered<UnsupportedGoalCase>({
                              {"kdl-lma", GoalKind::kAxis},
+                             {"kdl-lma", GoalKind::kBounded},
                              {"kdl-nr-jl", GoalKind::kPosition},
                              {"kdl-nr-jl", GoalKind::kOrientation},
                              {"kdl-nr-jl", GoalKind::kAxis},
+                             {"kdl-nr-jl", GoalKind::kBounded},
+                             {"kdl-nr-jl", GoalKind::kWeighted},
+                             {"ccd", GoalKind::kBounded},
+                             {"iccd", GoalKind::kWeighted},
+                             {"niccd", GoalKind::kBounded},
+                             {"niccd", GoalKind::kWeighted},
                          })));
 
 }  // namespace

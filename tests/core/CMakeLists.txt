@@ -1,7 +1,7 @@
 # Core's tests, one executable per concept. The allocation test is its own executable because it
 # replaces the global allocation functions. (tests/core/solver/ is added by tests/CMakeLists.txt.)
-foreach(concept lie_group robot joint_configuration product_of_exponentials objective goal allocation
-        verification random_targets trajectory comparison)
+foreach(concept lie_group robot joint_configuration product_of_exponentials objective goal log_goal
+        allocation verification random_targets trajectory comparison)
   screwik_add_test(core_${concept}_test SOURCES ${concept}_test.cpp LIBS screwik::core screwik::models)
 endforeach()
 target_link_libraries(core_allocation_test PRIVATE screwik_allocation_counter)

@@ -15,6 +15,7 @@
 #include "screwik/objective.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/verification.hpp"
+#include "support/input_error_checks.hpp"
 #include "support/random_robots.hpp"
 
 namespace screwik {
@@ -38,6 +39,9 @@ double definition(const Goal& goal, double lambda, const Eigen::Matrix4d& T) {
     case GoalKind::kAxis:
       return (R * goal.tool_axis() - goal.base_direction()).squaredNorm() +
              lambda * (P - goal.position()).squaredNorm();
+    case GoalKind::kBounded:
+    case GoalKind::kWeighted:
+      break;  // log_goal_test.cpp
   }
   return NAN;
 }
@@ -136,14 +140,7 @@ TEST(Goal, VerifyJudgesByTheGoalsOwnTest) {
   EXPECT_FALSE(verify(robot, Goal::met_by(GoalKind::kAxis, moved), q, tight).reached());
 }
 
-void expect_input_error(const std::function<void()>& make, const std::string& mention) {
-  try {
-    make();
-    ADD_FAILURE() << "no error; expected one mentioning '" << mention << "'";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find(mention), std::string::npos) << error.what();
-  }
-}
+using test::expect_input_error;
 
 TEST(Goal, FactoriesRejectBadFieldsNamingThem) {
   const Eigen::Vector3d p(1, 2, 3), z = Eigen::Vector3d::UnitZ();
@@ -161,8 +158,8 @@ TEST(Goal, FactoriesRejectBadFieldsNamingThem) {
 }
 
 TEST(Goal, KindsHaveTheirNames) {
-  for (const GoalKind kind :
-       {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation, GoalKind::kAxis}) {
+  for (const GoalKind kind : {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation,
+                              GoalKind::kAxis, GoalKind::kBounded, GoalKind::kWeighted}) {
     EXPECT_EQ(parse_goal_kind(to_string(kind)), kind);
   }
   EXPECT_EQ(std::string(to_string(GoalKind::kOrientation)), "orientation");

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "screwik/error.hpp"
@@ -68,6 +69,25 @@ TEST(TargetFile, WrittenThenReadBackExactly) {
   std::filesystem::remove(path);
 }
 
+// Writes `file`'s targets to `name` and reads them back: every goal's fields come back equal.
+void expect_written_back_exactly(const TargetFile& file, const Robot& robot, const char* name) {
+  const std::string written = temp_path(name);
+  write_target_file(written, file.targets);
+  const TargetFile again = read_target_file(written, robot, false);
+  ASSERT_EQ(again.targets.size(), file.targets.size());
+  for (std::size_t k = 0; k < file.targets.size(); ++k) {
+    const Goal a = file.targets[k].goal_to_reach(), b = again.targets[k].goal_to_reach();
+    EXPECT_EQ(a.kind(), b.kind()) << k;
+    EXPECT_EQ(a.pose(), b.pose()) << k;
+    EXPECT_EQ(a.tool_axis(), b.tool_axis()) << k;
+    EXPECT_EQ(a.base_direction(), b.base_direction()) << k;
+    EXPECT_EQ(a.bounds(), b.bounds()) << k;
+    EXPECT_EQ(a.weights(), b.weights()) << k;
+    EXPECT_EQ(a.error_frame(), b.error_frame()) << k;
+  }
+  std::filesystem::remove(written);
+}
+
 TEST(TargetFile, EveryGoalIsReadAndWrittenBackExactly) {
   const Robot robot = builtin_robot("3r");
   const std::string path =
@@ -94,19 +114,40 @@ TEST(TargetFile, EveryGoalIsReadAndWrittenBackExactly) {
   EXPECT_EQ(axis.tool_axis(), Eigen::Vector3d::UnitZ());
   EXPECT_EQ(axis.base_direction(), Eigen::Vector3d::UnitY());
 
-  const std::string written = temp_path("goals_written.json");
-  write_target_file(written, file.targets);
-  const TargetFile again = read_target_file(written, robot, false);
-  ASSERT_EQ(again.targets.size(), 4u);
-  for (std::size_t k = 0; k < 4; ++k) {
-    const Goal a = file.targets[k].goal_to_reach(), b = again.targets[k].goal_to_reach();
-    EXPECT_EQ(a.kind(), b.kind()) << k;
-    EXPECT_EQ(a.pose(), b.pose()) << k;
-    EXPECT_EQ(a.tool_axis(), b.tool_axis()) << k;
-    EXPECT_EQ(a.base_direction(), b.base_direction()) << k;
-  }
+  expect_written_back_exactly(file, robot, "goals_written.json");
   std::filesystem::remove(path);
-  std::filesystem::remove(written);
+}
+
+TEST(TargetFile, BoundedAndWeightedGoalsAreReadAndWrittenBackExactly) {
+  const Robot robot = builtin_robot("3r");
+  const std::string path =
+      file_with("log_goals.json",
+                std::string("{\"targets\": [{\"pose\": ") + kIdentity +
+                    ", \"bounds\": [0.002, 0.002, 0.5, 0, 0, null], \"goal\": \"bounded\"}, " +
+                    "{\"pose\": " + kIdentity +
+                    ", \"bounds\": [1, 1, 1, \"inf\", 0, 0], \"bounds_frame\": \"base\"}, " +
+                    "{\"pose\": " + kIdentity + ", \"weights\": [1, 1, 1, 1, 1, 0]}, " +
+                    "{\"pose\": " + kIdentity +
+                    ", \"weights\": [2, 0, 1, 0.5, 1, 1], \"weights_frame\": \"base\", " +
+                    "\"goal\": \"weighted\"}]}");
+  const TargetFile file = read_target_file(path, robot, false);
+  ASSERT_EQ(file.targets.size(), 4u);
+  constexpr double kFree = std::numeric_limits<double>::infinity();
+  const Goal tool_box = file.targets[0].goal_to_reach();
+  EXPECT_EQ(tool_box.kind(), GoalKind::kBounded);
+  EXPECT_EQ(tool_box.error_frame(), ErrorFrame::kTool);
+  EXPECT_EQ(tool_box.bounds(), (Vector6d() << 0.002, 0.002, 0.5, 0, 0, kFree).finished());
+  const Goal base_box = file.targets[1].goal_to_reach();
+  EXPECT_EQ(base_box.error_frame(), ErrorFrame::kBase);
+  EXPECT_EQ(base_box.bounds()[3], kFree);
+  const Goal free_yaw = file.targets[2].goal_to_reach();
+  EXPECT_EQ(free_yaw.kind(), GoalKind::kWeighted);
+  EXPECT_EQ(free_yaw.weights(), (Vector6d() << 1, 1, 1, 1, 1, 0).finished());
+  EXPECT_EQ(free_yaw.error_frame(), ErrorFrame::kTool);
+  EXPECT_EQ(file.targets[3].goal_to_reach().error_frame(), ErrorFrame::kBase);
+
+  expect_written_back_exactly(file, robot, "log_goals_written.json");
+  std::filesystem::remove(path);
 }
 
 TEST(TargetFile, WriteToAnUnwritablePathIsAnInputError) {
@@ -207,6 +248,42 @@ TEST(TargetFile, EveryMalformedInputNamesTheFileTheTargetAndTheField) {
       {"goal_unknown",
        "{\"targets\": [{" + pose + ", \"goal\": \"full\"}]}",
        {"target 1", "'goal'", "\"full\""}},
+      {"bounds_and_weights",
+       "{\"targets\": [{" + pose + ", \"bounds\": [1,1,1,0,0,0], \"weights\": [1,1,1,1,1,1]}]}",
+       {"target 1", "'bounds' and 'weights'"}},
+      {"bounds_without_pose",
+       "{\"targets\": [{\"position\": [1,2,3], \"bounds\": [1,1,1,0,0,0]}]}",
+       {"target 1", "'bounds'", "'pose'"}},
+      {"bounds_short",
+       "{\"targets\": [{" + pose + ", \"bounds\": [1,1,1,0,0]}]}",
+       {"target 1", "'bounds'", "6 bounds"}},
+      {"bounds_negative",
+       "{\"targets\": [{" + pose + ", \"bounds\": [1,1,-1,0,0,0]}]}",
+       {"target 1", "'bounds'[2]", ">= 0"}},
+      {"bounds_word",
+       "{\"targets\": [{" + pose + ", \"bounds\": [1,1,1,0,0,\"free\"]}]}",
+       {"target 1", "'bounds'[5]", "must be a number"}},
+      {"bounds_all_free",
+       "{\"targets\": [{" + pose + ", \"bounds\": [null,null,null,null,null,null]}]}",
+       {"target 1", "free"}},
+      {"bounds_frame_unknown",
+       "{\"targets\": [{" + pose + ", \"bounds\": [1,1,1,0,0,0], \"bounds_frame\": \"world\"}]}",
+       {"target 1", "'bounds_frame'", "\"tool\" or \"base\""}},
+      {"bounds_frame_alone",
+       "{\"targets\": [{" + pose + ", \"bounds_frame\": \"tool\"}]}",
+       {"target 1", "'bounds_frame'", "'bounds'"}},
+      {"weights_null",
+       "{\"targets\": [{" + pose + ", \"weights\": [1,1,1,1,1,null]}]}",
+       {"target 1", "'weights'[5]", "must be a number"}},
+      {"weights_all_zero",
+       "{\"targets\": [{" + pose + ", \"weights\": [0,0,0,0,0,0]}]}",
+       {"target 1", "all 0"}},
+      {"weights_frame_alone",
+       "{\"targets\": [{" + pose + ", \"weights_frame\": \"base\"}]}",
+       {"target 1", "'weights_frame'", "'weights'"}},
+      {"goal_bounded_without_bounds",
+       "{\"targets\": [{" + pose + ", \"goal\": \"bounded\"}]}",
+       {"target 1", "'goal'", "\"bounded\"", "\"pose\""}},
   };
   for (const Malformed& c : cases) {
     const std::string path = file_with(std::string(c.name) + ".json", c.text);

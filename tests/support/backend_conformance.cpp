@@ -1,5 +1,7 @@
 #include "support/backend_conformance.hpp"
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <numbers>
@@ -10,6 +12,7 @@
 
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
+#include "screwik/lie_group.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/solver.hpp"
@@ -23,6 +26,60 @@ namespace {
 
 using test::reaches;
 using test::standard_options;
+
+// A reachable goal of `kind` around the tool pose `pose` (sample k of a test): Goal::met_by, or
+//   bounded: even k, the pose turned about the tool's z (tool frame) or the base's z (base frame)
+//            with that rotation free; odd k, the pose moved within a box of ±0.002 L with an
+//            exact orientation;
+//   weighted: even k, the turned pose with weights (1, 1, 1, 1, 1, 0); odd k, the pose with
+//            weights 1;
+// in the tool frame for k = 0, 1 mod 4 and the base frame otherwise.
+Goal reachable_goal(GoalKind kind, const Robot& robot, const Eigen::Matrix4d& pose, int k,
+                    std::mt19937_64& rng) {
+  if (kind != GoalKind::kBounded && kind != GoalKind::kWeighted) {
+    return Goal::met_by(kind, pose, test::random_unit_vector(rng));
+  }
+  const ErrorFrame frame = k % 4 < 2 ? ErrorFrame::kTool : ErrorFrame::kBase;
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::Matrix4d goal = pose;
+  Vector6d components;
+  constexpr double kFree = std::numeric_limits<double>::infinity();
+  if (k % 2 == 0) {
+    const Eigen::Matrix3d turn = exp_so3(Eigen::Vector3d(0, 0, 3.0 * unit(rng)));
+    goal.topLeftCorner<3, 3>() = frame == ErrorFrame::kTool
+                                     ? Eigen::Matrix3d(pose.topLeftCorner<3, 3>() * turn)
+                                     : Eigen::Matrix3d(turn * pose.topLeftCorner<3, 3>());
+    components << 0, 0, 0, 0, 0, kind == GoalKind::kBounded ? kFree : 0.0;
+    if (kind == GoalKind::kWeighted) components.head<5>().setOnes();
+  } else if (kind == GoalKind::kBounded) {
+    const double box = 0.002 * robot.length_scale();
+    goal.topRightCorner<3, 1>() += 0.8 * box * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    components << box, box, box, 0, 0, 0;
+  } else {
+    components.setOnes();
+  }
+  return kind == GoalKind::kBounded ? Goal::bounded(goal, components, frame)
+                                    : Goal::weighted(goal, components, frame);
+}
+
+// The component test of a bounded or weighted goal, from its definition with Eigen's AngleAxis
+// (not screwik's log_so3): |e_k| ≤ b_k + tol_k for every constrained component.
+bool meets_components(const Robot& robot, const Goal& goal, const Eigen::VectorXd& q,
+                      const PoseTolerance& tolerance) {
+  const Eigen::Matrix4d T = forward_kinematics(robot, q);
+  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>(), R_e = goal.rotation();
+  const Eigen::Vector3d dp = T.topRightCorner<3, 1>() - goal.position();
+  const bool tool = goal.error_frame() == ErrorFrame::kTool;
+  const Eigen::AngleAxisd turn(tool ? Eigen::Matrix3d(R_e.transpose() * R)
+                                    : Eigen::Matrix3d(R * R_e.transpose()));
+  Vector6d e;
+  e << (tool ? Eigen::Vector3d(R_e.transpose() * dp) : dp), turn.angle() * turn.axis();
+  for (int k = 0; k < 6; ++k) {
+    const double tol = k < 3 ? tolerance.pos : rotation_angle(tolerance.rot);
+    if (goal.weights()[k] > 0.0 && std::abs(e[k]) > goal.bounds()[k] + tol) return false;
+  }
+  return robot.within_limits(q);
+}
 
 // A UR5 whose joints are limited to ±2 rad, so that the bounds matter.
 Robot limited_ur5() {
@@ -314,12 +371,15 @@ TEST_P(GoalsTest, ReachesRandomGoalsOfItsKindJudgedByTheGoalsOwnTest) {
   int successes = 0;
   for (int k = 0; k < 20; ++k) {
     const Eigen::Matrix4d pose = forward_kinematics(robot, test::random_configuration(robot, rng));
-    const Goal goal = Goal::met_by(c.goal, pose, test::random_unit_vector(rng));
+    const Goal goal = reachable_goal(c.goal, robot, pose, k, rng);
     const Objective objective(robot, goal);
     SolveResult result;
     solver.solve(objective, robot.nominal_configuration(), options, *workspace, result);
     const bool reached = verify(robot, goal, result.q, tolerance).reached();
     EXPECT_EQ(result.converged(), reached) << result.brief_report();
+    if (goal.uses_log_error()) {
+      EXPECT_EQ(reached, meets_components(robot, goal, result.q, tolerance)) << k;
+    }
     successes += reached ? 1 : 0;
   }
   EXPECT_GE(successes, c.min_successes);
@@ -328,7 +388,9 @@ TEST_P(GoalsTest, ReachesRandomGoalsOfItsKindJudgedByTheGoalsOwnTest) {
 TEST_P(UnsupportedGoalTest, IsInvalidInputNamingBackendAndGoal) {
   const UnsupportedGoalCase& c = GetParam();
   const Robot robot = builtin_robot("ur5");
-  const Goal goal = Goal::met_by(c.goal, forward_kinematics(robot, robot.nominal_configuration()));
+  std::mt19937_64 rng(3);
+  const Goal goal = reachable_goal(
+      c.goal, robot, forward_kinematics(robot, robot.nominal_configuration()), 0, rng);
   const SolveResult result = registry().make(c.backend)->solve(
       Objective(robot, goal), robot.nominal_configuration(), standard_options(100));
   EXPECT_EQ(result.status, SolveStatus::kInvalidInput);

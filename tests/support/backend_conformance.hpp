@@ -79,7 +79,8 @@ struct GoalCase {
 };
 void PrintTo(const GoalCase& c, std::ostream* out);
 
-// 20 random reachable goals of one kind (FK of a random Θ; an axis goal's tool axis random),
+// 20 random reachable goals of one kind (FK of a random Θ; an axis goal's tool axis random; a
+// bounded or weighted goal with a free yaw or a box, checked also by its component test),
 // solved by a Solver of the backend alone from the nominal seed with up to 20 restarts, standard
 // tolerance: the successes are judged by screwik's FK against the goal's own test, and the
 // backend claims exactly those.

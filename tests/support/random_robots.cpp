@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "screwik/product_of_exponentials.hpp"
 
@@ -97,6 +99,25 @@ Eigen::Vector3d random_unit_vector(std::mt19937_64& rng) {
 
 Goal random_goal(GoalKind kind, const Robot& robot, std::mt19937_64& rng, int sample) {
   const Eigen::Matrix4d target = random_target(robot, rng, sample);
+  if (kind == GoalKind::kBounded || kind == GoalKind::kWeighted) {
+    const ErrorFrame frame = sample % 4 < 2 ? ErrorFrame::kTool : ErrorFrame::kBase;
+    std::uniform_int_distribution<int> pick(0, 2);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Vector6d values;
+    do {
+      for (int k = 0; k < 6; ++k) {
+        const double scale = k < 3 ? 0.2 * robot.length_scale() : 0.5;
+        const int choice = pick(rng);
+        values[k] = kind == GoalKind::kWeighted
+                        ? (choice == 0 ? 0.0 : 0.1 + 2.9 * unit(rng))
+                        : (choice == 0   ? 0.0
+                           : choice == 1 ? std::numeric_limits<double>::infinity()
+                                         : scale * unit(rng));
+      }
+    } while (kind == GoalKind::kWeighted ? values.isZero() : values.array().isInf().all());
+    return kind == GoalKind::kWeighted ? Goal::weighted(target, values, frame)
+                                       : Goal::bounded(target, values, frame);
+  }
   if (kind != GoalKind::kAxis) return Goal::met_by(kind, target);
   const Eigen::Vector3d axis = random_unit_vector(rng);
   const Eigen::Vector3d direction = sample % 2 == 0

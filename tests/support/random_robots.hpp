@@ -34,7 +34,9 @@ Eigen::Matrix4d random_target(const Robot& robot, std::mt19937_64& rng, int samp
 
 // A goal of `kind` from random_target(robot, rng, sample): its pose, position or rotation; an axis
 // goal takes a random unit tool axis a and, for a reachable target, the direction R a it has
-// there, else a random unit direction.
+// there, else a random unit direction. A bounded goal takes, per component, a bound of 0, +inf or
+// up to 0.2 L (position) or 0.5 rad, a weighted goal weights of 0 or 0.1–3, not all free, in the
+// tool frame for samples 0, 1 mod 4 and the base frame otherwise.
 Goal random_goal(GoalKind kind, const Robot& robot, std::mt19937_64& rng, int sample);
 // A unit vector uniform on the sphere.
 Eigen::Vector3d random_unit_vector(std::mt19937_64& rng);

@@ -15,6 +15,8 @@
 #include "screwik/backend_support.hpp"
 #include "screwik/backends/kdl.hpp"
 #include "screwik/joint_configuration.hpp"
+#include "screwik/lie_group.hpp"
+#include "screwik/pose_error.hpp"
 #include "screwik/product_of_exponentials.hpp"
 
 namespace screwik::kdl_backend {
@@ -25,20 +27,40 @@ enum class Method { kNrJl, kLma };
 // KDL LMA's default task-space weight on the rotation (position weight 1).
 constexpr double kLmaRotationWeight = 0.01;
 
-// LMA's task-space weights (translation, then rotation) for a goal: the default for the pose, the
-// unconstrained half weighted 0 for a position or an orientation goal. An axis goal has none: its
-// free spin is about a tool axis, not one of LMA's base-frame axes.
-Eigen::Matrix<double, 6, 1> lma_weights(GoalKind goal) {
-  Eigen::Matrix<double, 6, 1> weights;
-  if (goal == GoalKind::kPosition) {
+// LMA's task-space weights L (translation in metres, then rotation; its cost is Σ L_k² Δx_k² over
+// the base-frame twist error Δx): the default for the pose, the unconstrained half 0 for a position
+// or an orientation goal, and for a weighted goal √(w_k s_k) of objective.hpp, the position rows
+// per metre (`metres_per_unit` k), so that LMA minimises the objective's f. An axis goal has none:
+// its free spin is about a tool axis, not one of LMA's axes.
+Vector6d lma_weights(const Goal& goal, double lambda, double metres_per_unit) {
+  Vector6d weights;
+  if (goal.kind() == GoalKind::kPosition) {
     weights << 1, 1, 1, 0, 0, 0;
-  } else if (goal == GoalKind::kOrientation) {
+  } else if (goal.kind() == GoalKind::kOrientation) {
     weights << 0, 0, 0, 1, 1, 1;
+  } else if (goal.kind() == GoalKind::kWeighted) {
+    const double position = std::sqrt(lambda) / metres_per_unit;
+    weights << position, position, position, 1, 1, 1;
+    weights = weights.cwiseProduct(goal.weights().cwiseSqrt());
   } else {
     weights << 1, 1, 1, kLmaRotationWeight, kLmaRotationWeight, kLmaRotationWeight;
   }
   return weights;
 }
+
+// A weighted goal in the tool frame is solved on the chain seen from the goal's frame: with the
+// base turned by R_eᵀ, LMA's base-frame error is (R_eᵀ(P − P_e), −log(R_eᵀR)), the tool-frame
+// error of log_pose_error up to its sign.
+bool solves_in_goal_frame(const Goal& goal) {
+  return goal.kind() == GoalKind::kWeighted && goal.error_frame() == ErrorFrame::kTool;
+}
+
+// What a slice solves for: LMA's weights and whether it runs on the goal-frame chain.
+struct LmaTask {
+  Vector6d weights = Vector6d::Zero();
+  bool goal_frame = false;
+  KDL::Rotation base_turn = KDL::Rotation::Identity();  // R_eᵀ, on the goal-frame chain
+};
 
 // The trace's step kind of an NR_JL slice (the label of the native nr's pseudoinverse step).
 constexpr StepKind kPseudoinverseStep{"jacobian_pinv"};
@@ -56,22 +78,22 @@ class CountingFkSolver final : public KDL::ChainFkSolverPos_recursive {
   int calls = 0;
 };
 
-// KDL fixes maxiter and eps at construction. A solve uses at most three pairs (full slices,
-// one-iteration slices near the deadline and a last, shorter one), so the last three solvers built
-// are kept.
+// KDL fixes maxiter and eps (and LMA its weights and chain) at construction. A solve uses at most
+// three (full slices, one-iteration slices near the deadline and a last, shorter one), so the last
+// three solvers built are kept.
 template <class Solver>
 class SolverCache {
  public:
   template <class Make>
   Solver& get(unsigned max_iterations, double eps, Make make) {
-    return get(max_iterations, eps, GoalKind::kPose, make);
+    return get(max_iterations, eps, LmaTask{}, make);
   }
-  // The same for solvers that also depend on the goal's kind.
+  // The same for solvers that also depend on LMA's task.
   template <class Make>
-  Solver& get(unsigned max_iterations, double eps, GoalKind goal, Make make) {
+  Solver& get(unsigned max_iterations, double eps, const LmaTask& task, Make make) {
     for (Slot& slot : slots_) {
       if (slot.solver && slot.max_iterations == max_iterations && slot.eps == eps &&
-          slot.goal == goal) {
+          slot.weights == task.weights && slot.goal_frame == task.goal_frame) {
         return *slot.solver;
       }
     }
@@ -80,7 +102,8 @@ class SolverCache {
     slot.solver = make(max_iterations, eps);
     slot.max_iterations = max_iterations;
     slot.eps = eps;
-    slot.goal = goal;
+    slot.weights = task.weights;
+    slot.goal_frame = task.goal_frame;
     return *slot.solver;
   }
 
@@ -89,7 +112,8 @@ class SolverCache {
     std::unique_ptr<Solver> solver;
     unsigned max_iterations = 0;
     double eps = 0.0;
-    GoalKind goal = GoalKind::kPose;
+    Vector6d weights = Vector6d::Zero();
+    bool goal_frame = false;
   };
   static constexpr int kSlots = 3;
   Slot slots_[kSlots];
@@ -112,8 +136,8 @@ class KdlWorkspace : public BackendWorkspace {
 
   // Runs at most `max_iterations` iterations from q_in towards `target`, leaving the last iterate
   // in q_out.
-  virtual SliceOutcome run_slice(const KDL::Frame& target, GoalKind goal, unsigned max_iterations,
-                                 double eps) = 0;
+  virtual SliceOutcome run_slice(const KDL::Frame& target, const LmaTask& task,
+                                 unsigned max_iterations, double eps) = 0;
   virtual const char* describe(int code) const = 0;
 
   // The iterations of the next slice: `longest`, unless what is left of the budget may not hold
@@ -150,7 +174,7 @@ class NrJlWorkspace final : public KdlWorkspace {
     }
   }
 
-  SliceOutcome run_slice(const KDL::Frame& target, GoalKind, unsigned max_iterations,
+  SliceOutcome run_slice(const KDL::Frame& target, const LmaTask&, unsigned max_iterations,
                          double eps) override {
     KDL::ChainIkSolverPos_NR_JL& solver =
         solvers.get(max_iterations, eps, [this](unsigned iterations, double e) {
@@ -177,13 +201,21 @@ class NrJlWorkspace final : public KdlWorkspace {
 
 class LmaWorkspace final : public KdlWorkspace {
  public:
-  explicit LmaWorkspace(const Robot& robot) : KdlWorkspace(robot) {}
+  explicit LmaWorkspace(const Robot& robot) : KdlWorkspace(robot) {
+    goal_frame_chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None)));
+    goal_frame_chain.addChain(chain);
+  }
 
-  SliceOutcome run_slice(const KDL::Frame& target, GoalKind goal, unsigned max_iterations,
+  SliceOutcome run_slice(const KDL::Frame& target, const LmaTask& task, unsigned max_iterations,
                          double eps) override {
+    if (task.goal_frame) {
+      goal_frame_chain.segments[0] =
+          KDL::Segment(KDL::Joint(KDL::Joint::None), KDL::Frame(task.base_turn));
+    }
+    const KDL::Chain& solved = task.goal_frame ? goal_frame_chain : chain;
     KDL::ChainIkSolverPos_LMA& solver =
-        solvers.get(max_iterations, eps, goal, [this, goal](unsigned iterations, double e) {
-          return std::make_unique<KDL::ChainIkSolverPos_LMA>(chain, lma_weights(goal), e,
+        solvers.get(max_iterations, eps, task, [&](unsigned iterations, double e) {
+          return std::make_unique<KDL::ChainIkSolverPos_LMA>(solved, task.weights, e,
                                                              static_cast<int>(iterations));
         });
     const int code = solver.CartToJnt(q_in, target, q_out);
@@ -202,6 +234,8 @@ class LmaWorkspace final : public KdlWorkspace {
     return "LMA failed";
   }
 
+  // A fixed first segment turning the base by R_eᵀ, then the chain (solves_in_goal_frame).
+  KDL::Chain goal_frame_chain;
   SolverCache<KDL::ChainIkSolverPos_LMA> solvers;
 };
 
@@ -244,14 +278,19 @@ class KdlBackend final : public Backend {
              BackendWorkspace& workspace, SolveMonitor& monitor, Eigen::VectorXd& q) const override;
 
  private:
-  // KDL's eps (in metres and radians) that implies Err_R ≤ tol_rot and Err_P ≤ tol_pos.
-  double kdl_eps(GoalKind goal, double tol_rot, double tol_pos_m) const {
+  // KDL's eps (in metres and radians) that implies the goal's tolerances. NR_JL stops when every
+  // component of its twist error is below eps; LMA when the norm of its weighted error is, which
+  // bounds each component by eps / L_k: eps = min L_k tol_k over the weighted components.
+  double kdl_eps(const Vector6d& lma_weights, double tol_rot, double tol_pos_m) const {
     if (method_ == Method::kNrJl) {
       return std::min(tol_pos_m / std::sqrt(3.0), tol_rot / std::sqrt(6.0));
     }
-    if (goal == GoalKind::kPosition) return tol_pos_m;
-    if (goal == GoalKind::kOrientation) return tol_rot / std::sqrt(2.0);
-    return std::min(tol_pos_m, kLmaRotationWeight * tol_rot / std::sqrt(2.0));
+    double eps = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 6; ++k) {
+      const double tolerance = k < 3 ? tol_pos_m : rotation_angle(tol_rot);
+      if (lma_weights[k] > 0.0) eps = std::min(eps, lma_weights[k] * tolerance);
+    }
+    return eps;
   }
 
   KdlOptions parameters_;
@@ -264,18 +303,30 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
   auto& ws = static_cast<KdlWorkspace&>(workspace);
   const Robot& robot = objective.robot();
   const double k = ws.length_factor;
-  const GoalKind goal = objective.goal().kind();
-  if (goal == GoalKind::kAxis || (method_ == Method::kNrJl && goal != GoalKind::kPose)) {
+  const Goal& goal = objective.goal();
+  const GoalKind kind = goal.kind();
+  if (kind == GoalKind::kAxis || kind == GoalKind::kBounded ||
+      (method_ == Method::kNrJl && kind != GoalKind::kPose)) {
     // Backend::solve reports it as invalid_input.
-    throw InputError("backend '" + name() + "' cannot solve the '" + to_string(goal) + "' goal: " +
+    throw InputError("backend '" + name() + "' cannot solve the '" + to_string(kind) + "' goal: " +
                      (method_ == Method::kNrJl
-                          ? "it solves only the pose goal (kdl-lma takes position and orientation "
-                            "goals)"
-                          : "it solves the pose, position and orientation goals (its task-space "
-                            "weights cannot free a spin about a tool axis)"));
+                          ? "it solves only the pose goal (kdl-lma takes position, orientation and "
+                            "weighted goals)"
+                          : "it solves the pose, position, orientation and weighted goals (its "
+                            "task-space weights cannot free a spin about a tool axis nor hold a "
+                            "bound)"));
   }
-  const KDL::Frame target = to_kdl_frame(objective.target(), k);
-  const double eps = kdl_eps(goal, monitor.tol_rot(), monitor.tol_pos() * k);
+  LmaTask task;
+  KDL::Frame target = to_kdl_frame(objective.target(), k);
+  if (method_ == Method::kLma) {
+    task.weights = lma_weights(goal, objective.lambda(), k);
+    task.goal_frame = solves_in_goal_frame(goal);
+    if (task.goal_frame) {
+      task.base_turn = target.M.Inverse();
+      target = KDL::Frame(task.base_turn) * target;
+    }
+  }
+  const double eps = kdl_eps(task.weights, monitor.tol_rot(), monitor.tol_pos() * k);
   const StepKind step = method_ == Method::kNrJl ? kPseudoinverseStep : steps::kOther;
   q = seed;
   normalize(robot, q);
@@ -303,7 +354,7 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
                  options.max_iterations - iterations);
     to_kdl_joints(robot, q, k, ws.q_in);
     const auto slice_start = std::chrono::steady_clock::now();
-    const SliceOutcome outcome = ws.run_slice(target, goal, static_cast<unsigned>(slice), eps);
+    const SliceOutcome outcome = ws.run_slice(target, task, static_cast<unsigned>(slice), eps);
     ws.time_slice(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - slice_start).count(),
         outcome.iterations);

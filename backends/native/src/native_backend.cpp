@@ -1,5 +1,6 @@
 #include "native_backend.hpp"
 
+#include "screwik/error.hpp"
 #include "screwik/joint_configuration.hpp"
 #include "screwik/product_of_exponentials.hpp"
 
@@ -59,6 +60,13 @@ std::unique_ptr<BackendWorkspace> NativeBackend::create_workspace(const Robot& r
 RunEnd NativeBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
                           const RunOptions& options, BackendWorkspace& workspace,
                           SolveMonitor& monitor, Eigen::VectorXd& q) const {
+  const Goal& goal = objective.goal();
+  if (goal.uses_log_error() && !takes_log_error_goals()) {
+    // Backend::solve reports it as invalid_input.
+    throw InputError("backend '" + name() + "' cannot solve the '" + to_string(goal.kind()) +
+                     "' goal: coordinate descent needs an objective sinusoidal in each joint, and "
+                     "the log-map error is not (use lm, nr, ceres-* or nlopt-*)");
+  }
   NativeWorkspace& ws = static_cast<NativeWorkspace&>(workspace);
   const Robot& robot = objective.robot();
   Workspace& kin = ws.kinematics;

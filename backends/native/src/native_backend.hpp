@@ -35,6 +35,10 @@ class NativeBackend : public Backend {
   RunEnd run(const Objective& objective, const Eigen::VectorXd& seed, const RunOptions& options,
              BackendWorkspace& workspace, SolveMonitor& monitor, Eigen::VectorXd& q) const override;
 
+  // Whether the backend takes bounded and weighted goals (Goal::uses_log_error): nr does; the
+  // coordinate descents do not, since the log-map error is not sinusoidal in one joint.
+  virtual bool takes_log_error_goals() const { return false; }
+
   // Moves ws.q by one outer iteration and says which step it took.
   virtual StepKind iterate(const Objective& objective, const NiccdOptions& parameters,
                            NativeWorkspace& ws, IterationState& state) const = 0;

@@ -1,5 +1,6 @@
 // The paper's four native backends. "Iteration" for each:
-//   nr     one Newton–Raphson step Θ ← Θ + pinv(J_s) V_s on the space twist error;
+//   nr     one Newton–Raphson step Θ ← Θ + pinv(J_s) V_s on the space twist error (for bounded
+//          and weighted goals the Gauss-Newton step Θ ← Θ − pinv(∂ρ/∂Θ) ρ);
 //   ccd    one sweep over every joint, each set to its closed-form one-joint minimiser;
 //   iccd   one pass of Algorithm 1 over every group (inner group loops included);
 //   niccd  one pass of Algorithm 2's loop, whatever Newton/ICCD/rescaled-ICCD steps it takes.
@@ -15,6 +16,7 @@ class NewtonRaphsonBackend final : public NativeBackend {
       : NativeBackend(info, resolve_native_options(info, options)) {}
 
  protected:
+  bool takes_log_error_goals() const override { return true; }
   StepKind iterate(const Objective& objective, const NiccdOptions& parameters, NativeWorkspace& ws,
                    IterationState& state) const override;
 };

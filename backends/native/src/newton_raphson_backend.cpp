@@ -9,9 +9,15 @@ namespace {
 // The task error of a goal other than the pose and its Jacobian, rows (ω, Ṗ): the angular velocity
 // that turns the tool onto the goal and the velocity of the tool point toward it, each row a goal
 // does not constrain zero. An axis goal's angular rows are projected onto the plane normal to R a,
-// so the spin about the axis stays free.
+// so the spin about the axis stays free. A bounded or weighted goal's task is its residual's.
 Vector6d goal_task(const Objective& objective, const Workspace& kin, SpaceJacobian& J) {
   const Goal& goal = objective.goal();
+  if (goal.uses_log_error()) {
+    // J dΘ = −ρ is the Gauss-Newton step on the bounded or weighted residual.
+    Vector6d residual;
+    objective.log_residual(kin, residual, J);
+    return -residual;
+  }
   const Eigen::Matrix3d R = kin.pose.topLeftCorner<3, 3>();
   const Eigen::Vector3d p = kin.pose.topRightCorner<3, 1>();
   Eigen::Matrix3d angular = Eigen::Matrix3d::Zero();

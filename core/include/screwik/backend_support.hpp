@@ -51,6 +51,7 @@ class SolveMonitor {
   // Fills q, f, errors (from screwik's own FK of q), iterations, time and status. A q outside
   // the limits or above the tolerances is never reported as converged.
   void finish(const Eigen::VectorXd& q, const RunEnd& end, Workspace& ws);
+  // A solve that could not run: the status and why, q (robot.dof() entries) and the errors NaN.
   void fail(SolveStatus status, std::string_view message);
 
  private:

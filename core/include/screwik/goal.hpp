@@ -1,6 +1,8 @@
 // What a solve asks of the tool: the full pose (the paper's objective), a position with any
-// orientation, an orientation at any position, or a position with a tool axis pointing along a
-// base direction, free to spin about it. docs/goals.md has each goal's objective and measures.
+// orientation, an orientation at any position, a position with a tool axis pointing along a
+// base direction, free to spin about it, or a pose within per-component bounds or with
+// per-component weights on its log-map error (TRAC-IK's bounds). docs/goals.md has each goal's
+// objective and measures.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,19 +11,35 @@
 #include <string>
 #include <string_view>
 
+#include "screwik/lie_group.hpp"
 #include "screwik/pose_error.hpp"
 
 namespace screwik {
 
-enum class GoalKind { kPose, kPosition, kOrientation, kAxis };
-// "pose", "position", "orientation", "axis".
+enum class GoalKind { kPose, kPosition, kOrientation, kAxis, kBounded, kWeighted };
+// "pose", "position", "orientation", "axis", "bounded", "weighted".
 const char* to_string(GoalKind kind);
 // The kind of one of those names; nullopt for any other text.
 std::optional<GoalKind> parse_goal_kind(std::string_view name);
 
+// The frame the log-map pose error of bounded and weighted goals is written in.
+enum class ErrorFrame { kTool, kBase };
+// "tool", "base".
+const char* to_string(ErrorFrame frame);
+// The frame of one of those names; nullopt for any other text.
+std::optional<ErrorFrame> parse_error_frame(std::string_view name);
+
+// The log-map error of a tool at `pose` from the goal pose `goal` (R_e, P_e), position first:
+//   tool frame (TRAC-IK's diffRelative): (R_eᵀ(P − P_e), log(R_eᵀ R)),
+//   base frame:                          (P − P_e, log(R R_eᵀ)) = (P − P_e, R_e log(R_eᵀ R)),
+// the rotation part a rotation vector of angle in [0, π] (log_so3). The components are named x, y,
+// z, rx, ry, rz, in the model's length unit and radians.
+Vector6d log_pose_error(const Eigen::Matrix4d& pose, const Eigen::Matrix4d& goal, ErrorFrame frame);
+
 // A goal's rotation measure err_rot as an angle in radians: for pose and orientation goals the
 // angle between R and R_e (rotation_angle), for an axis goal the angle between R a and d
-// (err_rot = ‖R a − d‖ = 2 sin(φ/2)), for a position goal 0.
+// (err_rot = ‖R a − d‖ = 2 sin(φ/2)), for a bounded or weighted goal the largest rotation
+// component outside its bound, for a position goal 0.
 double goal_angle(GoalKind kind, double err_rot);
 
 // An axis or direction is a unit vector when |‖v‖ − 1| is within this bound.
@@ -47,6 +65,15 @@ class Goal {
   // as random reachable targets make them.
   static Goal met_by(GoalKind kind, const Eigen::Matrix4d& pose,
                      const Eigen::Vector3d& tool_axis = Eigen::Vector3d::UnitZ());
+  // The pose `pose` within a box: |e_k| ≤ bounds_k for each component e_k of log_pose_error(…,
+  // frame) (x, y, z in the length unit, rx, ry, rz in radians), +inf leaving a component free.
+  // Throws InputError for a NaN or negative bound or when every bound is +inf.
+  static Goal bounded(const Eigen::Matrix4d& pose, const Vector6d& bounds,
+                      ErrorFrame frame = ErrorFrame::kTool);
+  // The pose `pose` with weights w_k ≥ 0 on the same components, 0 leaving a component free.
+  // Throws InputError for a weight that is NaN, infinite or negative, or when every weight is 0.
+  static Goal weighted(const Eigen::Matrix4d& pose, const Vector6d& weights,
+                       ErrorFrame frame = ErrorFrame::kTool);
 
   GoalKind kind() const { return kind_; }
   // The pose the goal's fields describe: rotation R_e (identity where the goal has none) and
@@ -57,8 +84,18 @@ class Goal {
   // Of an axis goal (unit vectors; zero for the other kinds).
   const Eigen::Vector3d& tool_axis() const { return tool_axis_; }
   const Eigen::Vector3d& base_direction() const { return base_direction_; }
-  bool constrains_position() const { return kind_ != GoalKind::kOrientation; }
-  bool constrains_rotation() const { return kind_ != GoalKind::kPosition; }
+  bool constrains_position() const;
+  bool constrains_rotation() const;
+  // Whether the goal is measured by log_pose_error (bounded and weighted goals).
+  bool uses_log_error() const {
+    return kind_ == GoalKind::kBounded || kind_ == GoalKind::kWeighted;
+  }
+  // Of a bounded or weighted goal (for the other kinds: bounds 0, weights 1, the tool frame).
+  // Both describe each goal: a bounded goal's weights are 1 where its bound is finite and 0 where
+  // it is +inf, a weighted goal's bounds 0 where its weight is > 0 and +inf where it is 0.
+  const Vector6d& bounds() const { return bounds_; }
+  const Vector6d& weights() const { return weights_; }
+  ErrorFrame error_frame() const { return frame_; }
 
   // The goal's own error measures of a tool at `pose` (the convergence test compares them with
   // tol_rot and tol_pos):
@@ -66,7 +103,12 @@ class Goal {
   //   position:    rotation = 0, position = ‖P − P_e‖;
   //   orientation: rotation = ‖R − R_e‖_F, position = 0;
   //   axis:        rotation = ‖R a − d‖ (2 sin(φ/2), φ the angle between R a and d),
-  //                position = ‖P − P_e‖.
+  //                position = ‖P − P_e‖;
+  //   bounded, weighted: with the excess ρ_k = max(0, |e_k| − b_k) of each constrained component
+  //                (w_k > 0), position = max ρ_k over x, y, z, rotation = the Err_R of the angle
+  //                max ρ_k over rx, ry, rz (rotation_error_of_angle), so that the tolerances test
+  //                every component: |e_k| ≤ b_k + tol_k, tol_k = tol_pos or
+  //                rotation_angle(tol_rot).
   PoseError error(const Eigen::Matrix4d& pose) const;
 
  private:
@@ -77,6 +119,9 @@ class Goal {
   GoalKind kind_;
   Eigen::Matrix4d pose_;
   Eigen::Vector3d tool_axis_, base_direction_;
+  Vector6d bounds_ = Vector6d::Zero();
+  Vector6d weights_ = Vector6d::Ones();
+  ErrorFrame frame_ = ErrorFrame::kTool;
 };
 
 }  // namespace screwik

@@ -21,6 +21,10 @@ Eigen::Matrix3d exp_so3(const Eigen::Vector3d& unit_omega, double theta);
 Eigen::Matrix3d exp_so3(const Eigen::Vector3d& rotation_vector);
 // The rotation vector of R, angle in [0, π]; accurate near 0 and near π.
 Eigen::Vector3d log_so3(const Eigen::Matrix3d& rotation);
+// The inverse of SO(3)'s right Jacobian at the rotation vector φ (|φ| < π): for a small body-frame
+// turn δ, log(exp(φ) exp(δ)) = φ + J_r⁻¹(φ) δ + O(δ²). The left Jacobian's inverse is its
+// transpose, J_l⁻¹(φ) = J_r⁻¹(φ)ᵀ: log(exp(δ) exp(φ)) = φ + J_l⁻¹(φ) δ + O(δ²).
+Eigen::Matrix3d so3_right_jacobian_inverse(const Eigen::Vector3d& rotation_vector);
 
 // exp([S]θ) for a screw S = (ω, v) with |ω| = 1 or (ω = 0, |v| = 1) (paper eqs. 7–9).
 Eigen::Matrix4d exp_se3(const Vector6d& screw, double theta);

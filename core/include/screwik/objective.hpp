@@ -12,6 +12,16 @@
 // orientation: I, R_e; axis: [a 0 0], [d 0 0]) and w (λ, 1, 0, λ), so that one gradient and one
 // Hessian, written with C = A Bᵀ, serve every goal.
 //
+// Bounded and weighted goals are measured by the log-map error e = log_pose_error (goal.hpp),
+// position first, with bounds b_k and weights w_k (Goal::bounds, Goal::weights) and the scales
+// s = (λ, λ, λ, 1, 1, 1), so that weights are unitless and (1, …, 1) weighs position against
+// rotation as eq. 22 does:
+//   f = Σ_k w_k s_k max(0, |e_k| − b_k)²,  r = (ρ_rx, ρ_ry, ρ_rz, 0₆, ρ_x, ρ_y, ρ_z),
+//   ρ_k = √(w_k s_k) sign(e_k) max(0, |e_k| − b_k).
+// f is continuously differentiable; its gradient and r's Jacobian are analytic (through SO(3)'s
+// right Jacobian inverse). These goals have no Hessian here: the coordinate-descent backends,
+// its only users, do not take them.
+//
 // An Objective is a robot plus a goal plus λ: cheap to build, immutable, shareable. Every
 // evaluation writes only into the caller's Workspace and allocates nothing.
 #pragma once
@@ -71,10 +81,15 @@ class Objective {
   PoseError pose_error(const Workspace& ws) const;      // the goal's measures (pose: eq. 77)
   // ∂f/∂θ_i for i in [first, first + g.size()).
   void gradient(const Workspace& ws, Eigen::Ref<Eigen::VectorXd> g, int first = 0) const;
-  // ∂²f/∂θ_i∂θ_j for i, j in [first, first + H.rows()).
+  // ∂²f/∂θ_i∂θ_j for i, j in [first, first + H.rows()). Throws std::logic_error for a bounded or
+  // weighted goal (above).
   void hessian(const Workspace& ws, Eigen::Ref<Eigen::MatrixXd> H, int first = 0) const;
   void residual(const Workspace& ws, Vector12d& r) const;
   void residual_jacobian(const Workspace& ws, Eigen::Ref<ResidualJacobian> J) const;
+  // Of a bounded or weighted goal: the six rows of r that it fills, position first (ρ_x … ρ_rz),
+  // and their Jacobian, 6 × dof: the least-squares form a Gauss-Newton step takes.
+  void log_residual(const Workspace& ws, Vector6d& r,
+                    Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J) const;
 
   // --- Convenience forms that run forward kinematics first. ---
   double value(const Eigen::Ref<const Eigen::VectorXd>& q, Workspace& ws) const;
@@ -93,6 +108,7 @@ class Objective {
   double position_weight_;
   Eigen::Matrix3d rotation_selector_, rotation_target_;
   Eigen::Matrix3d rotation_coupling_;  // C = A Bᵀ
+  Vector6d sqrt_scaled_weights_;       // √(w_k s_k) of a bounded or weighted goal
 };
 
 // λ of paper eq. 75, λ = max RErr / max PErr = 8 / max PErr, with max PErr the squared diameter

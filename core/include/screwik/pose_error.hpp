@@ -16,6 +16,7 @@ struct PoseError {
 // The rotation angle θ ∈ [0, π] between R and R_e, from Err_R: ‖R − R_e‖_F² = 4(1 − cos θ) =
 // 8 sin²(θ/2), exactly, so Err_R ≈ √2·θ for small angles.
 inline double rotation_angle(double err_rot) {
+  if (std::isnan(err_rot)) return err_rot;  // no solution (invalid input)
   return 2.0 * std::asin(std::min(1.0, err_rot / (2.0 * std::numbers::sqrt2)));
 }
 

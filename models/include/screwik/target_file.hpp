@@ -3,9 +3,12 @@
 //                 "seed": [0.1, 0.2, ...]}]}
 // Each target is one goal (goal.hpp): {"pose": 4x4}, {"position": [x, y, z]}, {"rotation": 3x3}
 // or {"position": [x, y, z], "axis": [ax, ay, az], "direction": [dx, dy, dz]} (a unit tool-frame
-// axis along a unit base-frame direction), optionally with "goal": "pose" | "position" |
-// "orientation" | "axis", which must agree with the fields. `seed` (the initial guess Θ₀) is
-// optional. Malformed input is an InputError that names the file, the target (1-based) and the
+// axis along a unit base-frame direction), a bounded goal {"pose": 4x4, "bounds": [bx, by, bz,
+// brx, bry, brz], "bounds_frame": "tool" | "base"} (a bound null or "inf": free; the frame
+// defaults to "tool") or a weighted goal {"pose": 4x4, "weights": [wx, wy, wz, wrx, wry, wrz],
+// "weights_frame": "tool" | "base"}, optionally with "goal": "pose" | "position" | "orientation" |
+// "axis" | "bounded" | "weighted", which must agree with the fields. `seed` (the initial guess Θ₀)
+// is optional. Malformed input is an InputError that names the file, the target (1-based) and the
 // field.
 #pragma once
 
