@@ -9,6 +9,7 @@
 #include "conversions.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/product_of_exponentials.hpp"
+#include "screwik/selection.hpp"
 #include "screwik/urdf.hpp"
 #include "screwik/workspace.hpp"
 
@@ -36,6 +37,13 @@ py::array_t<double> space_jacobian_at(const Robot& robot, const py::handle& q) {
   Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(6, robot.dof());
   space_jacobian(ws, jacobian);
   return to_numpy(Eigen::MatrixXd(jacobian));
+}
+
+py::tuple jacobian_measures_at(const Robot& robot, const py::handle& q) {
+  const Eigen::VectorXd theta = joint_vector(robot, q, "q");
+  Workspace ws(robot);
+  const JacobianMeasures measures = jacobian_measures(robot, theta, ws);
+  return py::make_tuple(measures.manipulability, measures.inverse_condition);
 }
 
 }  // namespace
@@ -79,6 +87,12 @@ unit (prismatic).)")
       .def("space_jacobian", &space_jacobian_at, py::arg("q"),
            "space_jacobian(q) -> (6, dof) array: the space Jacobian J_s(q), angular rows first "
            "(column i is joint i's screw at q, in the base frame).")
+      .def("jacobian_measures", &jacobian_measures_at, py::arg("q"),
+           "jacobian_measures(q) -> (manipulability, inverse_condition): over the r = min(6, dof) "
+           "largest singular values s_1 >= ... >= s_r of the body Jacobian with its linear rows "
+           "divided by length_scale (so neither the length unit nor the base frame changes "
+           "them), manipulability = s_1 * ... * s_r and inverse_condition = s_r / s_1 (0 at a "
+           "singularity, 1 when isotropic); what Solver's selection ranks by.")
       .def(
           "nominal_configuration",
           [](const Robot& robot) { return to_numpy(robot.nominal_configuration()); },

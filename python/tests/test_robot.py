@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import screwik
-from conftest import ROBOTS, URDFS, model_fk, random_configuration
+from conftest import ROBOTS, URDFS, model_fk, random_configuration, skew
 
 
 def test_builtin_robot_properties(ur5):
@@ -133,3 +133,55 @@ def test_help_reads_well():
     for item in [screwik, screwik.Robot, screwik.Solver, screwik.load_robot, screwik.Robot.fk,
                  screwik.Solver.solve, screwik.Solver.solve_batch, screwik.backends]:
         assert item.__doc__ and len(item.__doc__.strip()) > 20, item
+
+
+def numpy_jacobian_measures(robot, q):
+    """(manipulability, inverse_condition) by numpy: the body Jacobian Ad(T^-1) J_s(q) with its
+    linear rows divided by L, its min(6, dof) largest singular values."""
+    T = robot.fk(q)
+    R, p = T[:3, :3], T[:3, 3]
+    adjoint_inverse = np.zeros((6, 6))
+    adjoint_inverse[:3, :3] = R.T
+    adjoint_inverse[3:, 3:] = R.T
+    adjoint_inverse[3:, :3] = -R.T @ skew(p)
+    J = adjoint_inverse @ robot.space_jacobian(q)
+    J[3:] /= robot.length_scale
+    sigma = np.linalg.svd(J, compute_uv=False)[:min(6, robot.dof)]
+    return np.prod(sigma), sigma[-1] / sigma[0]
+
+
+@pytest.mark.parametrize("name", ["ur5", "wam7r", "scara", "stanford"])
+def test_jacobian_measures_match_numpy_singular_values(name, rng):
+    robot = screwik.load_robot(name)
+    for _ in range(10):
+        q = random_configuration(robot, rng)
+        manipulability, inverse_condition = robot.jacobian_measures(q)
+        expected = numpy_jacobian_measures(robot, q)
+        # The library takes eigenvalues of J J^T (squared singular values), so near a
+        # singularity a small singular value is good to about 1e-8 of the largest.
+        np.testing.assert_allclose(manipulability, expected[0], rtol=1e-6, atol=1e-9)
+        np.testing.assert_allclose(inverse_condition, expected[1], rtol=1e-6, atol=1e-9)
+
+
+def test_jacobian_measures_do_not_depend_on_the_length_unit(rng):
+    if not screwik.urdf_support():
+        pytest.skip("built without URDF support")
+    metres = screwik.load_robot(str(URDFS / "ur5.urdf"))
+    model = json.loads(metres.model_json())
+    for joint in model["joints"]:
+        joint["v"] = [1000.0 * v for v in joint["v"]]
+    model["home"] = [[*row[:3], 1000.0 * row[3]] for row in model["home"][:3]] + [model["home"][3]]
+    model["length_unit"] = "mm"
+    millimetres = screwik.robot_from_model_text(json.dumps(model))
+    q = random_configuration(metres, rng)
+    np.testing.assert_allclose(millimetres.fk(q)[:3, 3], 1000.0 * metres.fk(q)[:3, 3], rtol=1e-12)
+    np.testing.assert_allclose(millimetres.jacobian_measures(q), metres.jacobian_measures(q),
+                               rtol=1e-9)
+
+
+def test_jacobian_measures_vanish_at_a_singularity(ur5):
+    q = np.zeros(6)  # UR5 at zero: the wrist axes 4 and 6 are parallel
+    manipulability, inverse_condition = ur5.jacobian_measures(q)
+    assert manipulability < 1e-9 and inverse_condition < 1e-9
+    with pytest.raises(ValueError, match="needs 6 joint values"):
+        ur5.jacobian_measures(np.zeros(5))
