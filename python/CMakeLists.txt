@@ -18,7 +18,10 @@ target_compile_options(screwik_python PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wa
 set_target_properties(screwik_python PROPERTIES
   OUTPUT_NAME _screwik
   LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-configure_file(screwik/__init__.py ${package_dir}/__init__.py COPYONLY)
+set(package_sources screwik/__init__.py screwik/reachability.py)
+foreach(source IN LISTS package_sources)
+  configure_file(${source} ${package_dir}/ COPYONLY)
+endforeach()
 
 # A shared build: the module finds the installed libraries from where it is installed.
 if(BUILD_SHARED_LIBS)
@@ -28,7 +31,7 @@ if(BUILD_SHARED_LIBS)
   set_target_properties(screwik_python PROPERTIES INSTALL_RPATH "$ORIGIN/${module_to_libdir}")
 endif()
 install(TARGETS screwik_python LIBRARY DESTINATION ${SCREWIK_PYTHON_INSTALL_DIR}/screwik)
-install(FILES screwik/__init__.py DESTINATION ${SCREWIK_PYTHON_INSTALL_DIR}/screwik)
+install(FILES ${package_sources} DESTINATION ${SCREWIK_PYTHON_INSTALL_DIR}/screwik)
 
 if(SCREWIK_BUILD_TESTS)
   add_test(NAME python_tests

@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libceres-dev libnlopt-dev libnlopt-cxx-dev liborocos-kdl-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-matplotlib
+  python3-matplotlib python3-dask python3-distributed
   pybind11-dev python3-dev python3-numpy python3-pytest
 )
 

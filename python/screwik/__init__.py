@@ -19,6 +19,7 @@ option) are ValueError with the library's message.
 
 Robots: load_robot, robot_from_urdf_text, robot_from_model_text, builtin_robots, Robot.
 Solving: Solver, SolveResult, BatchResult, backends, default_chain.
+Reachability maps on Dask: python3 -m screwik.reachability (the screwik.reachability module).
 """
 
 from ._screwik import (
