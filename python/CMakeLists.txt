@@ -20,7 +20,8 @@ set_target_properties(screwik_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 set(package_sources screwik/__init__.py screwik/reachability.py)
 foreach(source IN LISTS package_sources)
-  configure_file(${source} ${package_dir}/ COPYONLY)
+  get_filename_component(name ${source} NAME)
+  configure_file(${source} ${package_dir}/${name} COPYONLY)
 endforeach()
 
 # A shared build: the module finds the installed libraries from where it is installed.

@@ -146,11 +146,14 @@ def test_a_scheduler_and_two_worker_processes_give_the_same_map(serial_map, tmp_
         from dask.distributed import Client
 
         deadline = time.monotonic() + WAIT_S
-        while not scheduler_file.exists():
+        address = None
+        while address is None:
             assert time.monotonic() < deadline and processes[0].poll() is None
             time.sleep(0.1)
-        time.sleep(0.2)  # the file is complete once the scheduler listens
-        address = json.loads(scheduler_file.read_text())["address"]
+            try:  # written once the scheduler listens; may be read while being written
+                address = json.loads(scheduler_file.read_text())["address"]
+            except (OSError, ValueError, KeyError):
+                pass
         assert address.startswith("tcp://127.0.0.1:")
         with Client(address, timeout="30s") as client:
             client.wait_for_workers(2, timeout=WAIT_S)

@@ -90,12 +90,12 @@ foreach(library IN LISTS EXPECTED_LIBRARIES)
 endforeach()
 expect_line("solve: converged")
 
-# The Python package, when the build has it: /usr/bin/python3 imports it from the prefix and
-# solves (a shared build's libraries found by the module's RPATH alone).
+# The Python package, when the build has it: /usr/bin/python3 imports it and its reachability
+# module from the prefix and solves (a shared build's libraries found by the module's RPATH alone).
 file(GLOB python_package ${prefix}/lib/python3*/dist-packages)
 if(python_package AND EXISTS ${python_package}/screwik/__init__.py)
   # Lines, not ';' (a CMake list separator).
-  set(python_code "import screwik\nr = screwik.load_robot('ur5')\n\
+  set(python_code "import screwik\nimport screwik.reachability\nr = screwik.load_robot('ur5')\n\
 print('python:', screwik.Solver(r).solve(r.fk([0.1] * 6)).status)")
   run("python import" ${run_env} PYTHONPATH=${python_package} /usr/bin/python3 -c "${python_code}")
   message(STATUS "python output:\n${output}")
