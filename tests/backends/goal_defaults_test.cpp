@@ -1,6 +1,6 @@
 // Goals other than the pose need no tuning: the default solver with default SolverOptions (no λ,
-// tolerance or restart settings) reaches random reachable position and axis goals, judged by
-// screwik's FK against each goal's own test.
+// tolerance or restart settings) reaches random reachable position, axis and unit-weight goals,
+// judged by screwik's FK against each goal's own test.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -59,6 +59,30 @@ TEST(GoalDefaults, PaperRobotsReachEveryRandomPositionAndAxisGoalWithDefaults) {
     const Robot robot = builtin_robot(name);
     EXPECT_EQ(reached_with_defaults(robot, GoalKind::kPosition, 100, 13), 100) << name;
     EXPECT_EQ(reached_with_defaults(robot, GoalKind::kAxis, 100, 14), 100) << name;
+  }
+}
+
+// A weighted goal of weights 1 and the pose goal of a reachable target have different objectives
+// (θ² against 4(1 − cos θ)) but the same solutions: the default solver's answer to each meets the
+// other, judged by screwik's FK.
+TEST(GoalDefaults, UnitWeightsAndThePoseGoalShareTheirSolutions) {
+  const Robot robot = builtin_robot("ur5");
+  const Solver solver = make_solver(default_solver_chain());
+  auto workspace = solver.make_workspace(robot);
+  const SolverOptions defaults;
+  const PoseTolerance tolerance{defaults.tol_rot, 1e-9 * robot.length_scale()};
+  std::mt19937_64 rng(15);
+  for (int k = 0; k < 50; ++k) {
+    const Eigen::Matrix4d pose = forward_kinematics(robot, test::random_configuration(robot, rng));
+    const Goal as_pose = Goal::pose(pose), as_weights = Goal::weighted(pose, Vector6d::Ones());
+    SolveResult by_pose, by_weights;
+    solver.solve(Objective(robot, as_pose), robot.nominal_configuration(), defaults, *workspace,
+                 by_pose);
+    solver.solve(Objective(robot, as_weights), robot.nominal_configuration(), defaults, *workspace,
+                 by_weights);
+    ASSERT_TRUE(by_pose.converged() && by_weights.converged()) << k;
+    EXPECT_TRUE(verify(robot, as_weights, by_pose.q, tolerance).reached()) << k;
+    EXPECT_TRUE(verify(robot, as_pose, by_weights.q, tolerance).reached()) << k;
   }
 }
 
