@@ -16,7 +16,7 @@ set(urdf_sources urdf_fuzzer.cpp)
 set(urdf_libraries screwik::models)
 # The command's parsers live in the app: their sources are compiled in.
 set(cli_parsers_sources cli_parsers_fuzzer.cpp ${app_dir}/number_list.cpp
-  ${app_dir}/target_pose.cpp ${app_dir}/solver_flags.cpp)
+  ${app_dir}/target_pose.cpp ${app_dir}/solver_flags.cpp ${app_dir}/log_goal_flags.cpp)
 set(cli_parsers_libraries screwik::backends screwik::models CLI11::CLI11)
 
 foreach(target model_json target_file urdf cli_parsers)

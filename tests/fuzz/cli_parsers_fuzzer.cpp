@@ -1,7 +1,8 @@
 // Fuzz target: the screwik command's parsers of numbers and poses (apps/screwik/number_list.hpp,
-// target_pose.hpp) and of the solver flags (solver_flags.hpp, with the backend settings they
-// hand to make_checked_solver). The first byte chooses the parser; the rest is its text. Any input
-// is a value or an InputError (CLI::ParseError for the flags), and what they accept is valid.
+// target_pose.hpp), of the solver flags (solver_flags.hpp, with the backend settings they
+// hand to make_checked_solver) and of the bounded and weighted goal flags (log_goal_flags.hpp). The
+// first byte chooses the parser; the rest is its text. Any input is a value or an InputError
+// (CLI::ParseError for the flags), and what they accept is valid.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "log_goal_flags.hpp"
 #include "number_list.hpp"
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
@@ -47,9 +49,8 @@ void numbers_and_pose(const std::string& text, bool orthonormalize) {
   }
 }
 
-// The text as the arguments of a command with the solver flags, split at newlines (so that a
-// value may contain spaces), the first argument being the backend chain.
-void solver_flags(const std::string& text) {
+// The text split at newlines, so that a value may contain spaces.
+std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> args;
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -57,6 +58,13 @@ void solver_flags(const std::string& text) {
     args.push_back(text.substr(start, end - start));
     start = end + 1;
   }
+  return args;
+}
+
+// The text as the arguments of a command with the solver flags (lines), the first argument being
+// the backend chain.
+void solver_flags(const std::string& text) {
+  const std::vector<std::string> args = lines(text);
   CLI::App command("fuzz");
   screwik::cli::SolverFlags flags;
   flags.add_to(command, "random restarts");
@@ -71,6 +79,31 @@ void solver_flags(const std::string& text) {
   if (options.max_iterations < 0 || options.max_restarts < 0) std::abort();
   try {
     screwik::cli::make_checked_solver(chain, robot(), flags.backend_settings());
+  } catch (const screwik::InputError&) {
+  }
+}
+
+// The text as the arguments of a command with the bounded and weighted goal flags (lines): the
+// goal they make, if any, has bounds >= 0 (or inf) and finite weights >= 0, not all free.
+void log_goal_flags(const std::string& text) {
+  const std::vector<std::string> args = lines(text);
+  CLI::App command("fuzz");
+  screwik::cli::LogGoalFlags flags;
+  flags.add_to(command);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
+  try {
+    command.parse(reversed);
+    const std::optional<screwik::GoalKind> kind = flags.kind();
+    if (!kind) return;
+    const screwik::Goal goal = flags.make(*kind, Eigen::Matrix4d::Identity());
+    for (int k = 0; k < 6; ++k) {
+      if (!(goal.bounds()[k] >= 0.0) || !(goal.weights()[k] >= 0.0) ||
+          !std::isfinite(goal.weights()[k])) {
+        std::abort();
+      }
+    }
+    if (goal.weights().isZero()) std::abort();
+  } catch (const CLI::ParseError&) {
   } catch (const screwik::InputError&) {
   }
 }
@@ -93,7 +126,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       break;
     default:
-      solver_flags(text);
+      // 3 mod 8: the solver flags; 7 mod 8: the bounded and weighted goal flags.
+      if (data[0] / 4 % 2 == 0) {
+        solver_flags(text);
+      } else {
+        log_goal_flags(text);
+      }
   }
   return 0;
 }
