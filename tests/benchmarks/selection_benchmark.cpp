@@ -190,6 +190,7 @@ BENCHMARK_CAPTURE(TracIkDistance, iiwa14_first, "iiwa14", Selection::kFirst)->It
 BENCHMARK_CAPTURE(TracIkDistance, iiwa14_closest, "iiwa14", Selection::kClosest)->Iterations(1);
 BENCHMARK_CAPTURE(SolveAllUr5, budget_5ms, 0)->Iterations(1);
 BENCHMARK_CAPTURE(SolveAllUr5, restarts_100, 100)->Iterations(1);
+BENCHMARK_CAPTURE(SolveAllUr5, restarts_300, 300)->Iterations(1);
 BENCHMARK_CAPTURE(SelfMotion, wam7r, "wam7r")->Iterations(1);
 BENCHMARK_CAPTURE(SelfMotion, panda, "panda")->Iterations(1);
 
