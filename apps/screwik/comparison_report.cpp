@@ -173,6 +173,8 @@ json report_to_json(const ComparisonReport& report) {
                         {"successes", s.successes},
                         {"time_us", statistics_to_json(s.time_us)},
                         {"cpu_time_us", statistics_to_json(s.cpu_time_us)},
+                        {"disturbed_solves", s.disturbed},
+                        {"undisturbed_cpu_time_us", statistics_to_json(s.undisturbed_cpu_time_us)},
                         {"mean_iterations", s.mean_iterations},
                         {"mean_restarts", s.mean_restarts},
                         {"failures", s.failures}});

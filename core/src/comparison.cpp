@@ -1,5 +1,7 @@
 #include "screwik/comparison.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +21,14 @@ double thread_cpu_time_us() {
   timespec now{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   return 1e6 * static_cast<double>(now.tv_sec) + 1e-3 * static_cast<double>(now.tv_nsec);
+}
+
+// The calling thread's involuntary context switches plus page faults so far (Linux's
+// RUSAGE_THREAD): what the machine, not the code, adds to a solve's CPU time.
+long thread_disturbances() {
+  rusage usage{};
+  getrusage(RUSAGE_THREAD, &usage);
+  return usage.ru_nivcsw + usage.ru_minflt + usage.ru_majflt;
 }
 
 }  // namespace
@@ -46,15 +56,18 @@ std::vector<BackendRun> run_comparison(const Robot& robot, const std::vector<Tar
     const Goal goal = targets[t].goal_to_reach();
     const Objective objective(robot, goal);
     for (std::size_t b = 0; b < solvers.size(); ++b) {
+      const long disturbances_start = thread_disturbances();
       const double cpu_start = thread_cpu_time_us();
       const Clock::time_point start = Clock::now();
       solvers[b].solve(objective, *targets[t].seed, options, *workspaces[b], result);
       const Clock::time_point end = Clock::now();
       const double cpu_end = thread_cpu_time_us();
+      const long disturbances_end = thread_disturbances();
 
       TargetOutcome& outcome = runs[b].outcomes[t];
       outcome.time_us = std::chrono::duration<double, std::micro>(end - start).count();
       outcome.cpu_time_us = cpu_end - cpu_start;
+      outcome.disturbed = disturbances_end != disturbances_start;
       outcome.iterations = result.iterations;
       outcome.restarts = result.restarts;
       outcome.success = verify(robot, goal, result.q, tolerance, check).reached();
@@ -87,11 +100,16 @@ BackendSummary summarize(const BackendRun& run) {
   BackendSummary summary;
   summary.name = run.name;
   summary.targets = static_cast<int>(run.outcomes.size());
-  std::vector<double> times, cpu_times;
+  std::vector<double> times, cpu_times, undisturbed_cpu_times;
   double iterations = 0.0, restarts = 0.0;
   for (const TargetOutcome& outcome : run.outcomes) {
     times.push_back(outcome.time_us);
     cpu_times.push_back(outcome.cpu_time_us);
+    if (outcome.disturbed) {
+      ++summary.disturbed;
+    } else {
+      undisturbed_cpu_times.push_back(outcome.cpu_time_us);
+    }
     iterations += outcome.iterations;
     restarts += outcome.restarts;
     if (outcome.success) {
@@ -104,6 +122,9 @@ BackendSummary summarize(const BackendRun& run) {
   summary.success_rate = summary.successes / n;
   summary.time_us = time_statistics(std::move(times));
   summary.cpu_time_us = time_statistics(std::move(cpu_times));
+  if (!undisturbed_cpu_times.empty()) {
+    summary.undisturbed_cpu_time_us = time_statistics(std::move(undisturbed_cpu_times));
+  }
   summary.mean_iterations = iterations / n;
   summary.mean_restarts = restarts / n;
   return summary;

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include "screwik/error.hpp"
 #include "screwik/model_file.hpp"
@@ -122,6 +123,28 @@ TEST(Comparison, TimeStatisticsByHand) {
   for (int k = 1; k <= 20; ++k) twenty.push_back(k);
   EXPECT_DOUBLE_EQ(time_statistics(twenty).p95, 19.0);  // ⌈0.95·20⌉ = 19
   EXPECT_DOUBLE_EQ(time_statistics({7.0}).p95, 7.0);
+}
+
+// The CPU time of the solves the machine disturbed (preempted or faulting) is kept out of the
+// undisturbed statistics, and counted.
+TEST(Comparison, DisturbedSolvesAreCountedAndLeftOutOfTheUndisturbedCpuTime) {
+  BackendRun run;
+  run.name = "b";
+  for (const auto& [cpu, disturbed] :
+       std::vector<std::pair<double, bool>>{{10.0, false}, {900.0, true}, {30.0, false}}) {
+    TargetOutcome outcome;
+    outcome.success = true;
+    outcome.cpu_time_us = outcome.time_us = cpu;
+    outcome.disturbed = disturbed;
+    run.outcomes.push_back(outcome);
+  }
+  const BackendSummary summary = summarize(run);
+  EXPECT_EQ(summary.disturbed, 1);
+  EXPECT_DOUBLE_EQ(summary.cpu_time_us.max, 900.0);
+  EXPECT_DOUBLE_EQ(summary.undisturbed_cpu_time_us.max, 30.0);
+  EXPECT_DOUBLE_EQ(summary.undisturbed_cpu_time_us.mean, 20.0);
+  run.outcomes[0].disturbed = run.outcomes[2].disturbed = true;
+  EXPECT_DOUBLE_EQ(summarize(run).undisturbed_cpu_time_us.max, 0.0);
 }
 
 }  // namespace

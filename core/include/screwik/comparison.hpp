@@ -21,6 +21,9 @@ struct TargetOutcome {
   bool success = false;
   double time_us = 0.0;      // wall-clock time of Solver::solve
   double cpu_time_us = 0.0;  // CPU time of the solving thread in Solver::solve
+  // Whether the machine disturbed the solve: the thread was preempted (an involuntary context
+  // switch) or took a page fault, either of which the backend does not control.
+  bool disturbed = false;
   int iterations = 0;
   int restarts = 0;  // restarts the Solver made for this target
   // "" on success, else the status ("iteration_limit", …) or "rejected_by_fk" when the solver
@@ -56,6 +59,9 @@ struct BackendSummary {
   double success_rate = 0.0;
   TimeStatistics time_us;      // over every target, failures included
   TimeStatistics cpu_time_us;  // the same for the solving thread's CPU time
+  int disturbed = 0;           // solves the machine disturbed (TargetOutcome::disturbed)
+  // The CPU time of the undisturbed solves (all zero when every solve was disturbed).
+  TimeStatistics undisturbed_cpu_time_us;
   double mean_iterations = 0.0;
   double mean_restarts = 0.0;
   std::map<std::string, int> failures;  // failure → how many targets
