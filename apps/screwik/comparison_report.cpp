@@ -177,6 +177,7 @@ json report_to_json(const ComparisonReport& report) {
                         {"undisturbed_cpu_time_us", statistics_to_json(s.undisturbed_cpu_time_us)},
                         {"mean_iterations", s.mean_iterations},
                         {"mean_restarts", s.mean_restarts},
+                        {"mean_distance_to_seed", s.mean_distance_to_seed},
                         {"failures", s.failures}});
   }
   json document = {

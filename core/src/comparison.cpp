@@ -6,10 +6,12 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <memory>
 #include <numeric>
 
 #include "screwik/error.hpp"
+#include "screwik/joint_configuration.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/workspace.hpp"
 
@@ -71,6 +73,9 @@ std::vector<BackendRun> run_comparison(const Robot& robot, const std::vector<Tar
       outcome.iterations = result.iterations;
       outcome.restarts = result.restarts;
       outcome.success = verify(robot, goal, result.q, tolerance, check).reached();
+      outcome.distance_to_seed = outcome.success
+                                     ? configuration_distance(robot, result.q, *targets[t].seed)
+                                     : std::numeric_limits<double>::quiet_NaN();
       if (!outcome.success) {
         outcome.failure = result.converged() ? "rejected_by_fk" : to_string(result.status);
       }
@@ -101,7 +106,7 @@ BackendSummary summarize(const BackendRun& run) {
   summary.name = run.name;
   summary.targets = static_cast<int>(run.outcomes.size());
   std::vector<double> times, cpu_times, undisturbed_cpu_times;
-  double iterations = 0.0, restarts = 0.0;
+  double iterations = 0.0, restarts = 0.0, distance = 0.0;
   for (const TargetOutcome& outcome : run.outcomes) {
     times.push_back(outcome.time_us);
     cpu_times.push_back(outcome.cpu_time_us);
@@ -114,6 +119,7 @@ BackendSummary summarize(const BackendRun& run) {
     restarts += outcome.restarts;
     if (outcome.success) {
       ++summary.successes;
+      distance += outcome.distance_to_seed;
     } else {
       ++summary.failures[outcome.failure];
     }
@@ -127,6 +133,8 @@ BackendSummary summarize(const BackendRun& run) {
   }
   summary.mean_iterations = iterations / n;
   summary.mean_restarts = restarts / n;
+  summary.mean_distance_to_seed = summary.successes > 0 ? distance / summary.successes
+                                                        : std::numeric_limits<double>::quiet_NaN();
   return summary;
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -93,6 +94,13 @@ TEST(Comparison, SuccessIsDecidedByFkNotByTheSolver) {
   EXPECT_DOUBLE_EQ(summary.mean_iterations, 1.0);
   EXPECT_DOUBLE_EQ(summary.mean_restarts, 0.0);
   EXPECT_EQ(summary.failures, (std::map<std::string, int>{{"local_minimum", 1}}));
+  // The oracle returns each goal's q: its distance to the nominal seed, over the 3 successes.
+  double distance = 0.0;
+  for (const Eigen::VectorXd& q : f.goals) {
+    distance += (q - f.robot.nominal_configuration()).norm();
+  }
+  EXPECT_NEAR(summary.mean_distance_to_seed, distance / 3.0, 1e-12);
+  EXPECT_TRUE(std::isnan(runs[0].outcomes[3].distance_to_seed));
   EXPECT_EQ(summarize(runs[1]).failures,
             (std::map<std::string, int>{{"local_minimum", 1}, {"rejected_by_fk", 3}}));
 }

@@ -26,6 +26,8 @@ struct TargetOutcome {
   bool disturbed = false;
   int iterations = 0;
   int restarts = 0;  // restarts the Solver made for this target
+  // configuration_distance (joint_configuration.hpp) of the returned q to the seed; NaN on failure.
+  double distance_to_seed = 0.0;
   // "" on success, else the status ("iteration_limit", …) or "rejected_by_fk" when the solver
   // reported convergence that screwik's FK or the limits do not confirm.
   std::string failure;
@@ -64,6 +66,7 @@ struct BackendSummary {
   TimeStatistics undisturbed_cpu_time_us;
   double mean_iterations = 0.0;
   double mean_restarts = 0.0;
+  double mean_distance_to_seed = 0.0;   // over the successes (NaN without any)
   std::map<std::string, int> failures;  // failure → how many targets
 };
 
