@@ -12,6 +12,7 @@ pybind11_add_module(screwik_python MODULE
   src/module.cpp
   src/conversions.cpp
   src/robot_bindings.cpp
+  src/goal_bindings.cpp
   src/solver_bindings.cpp)
 target_link_libraries(screwik_python PRIVATE screwik::backends screwik::models)
 target_compile_options(screwik_python PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -56,7 +56,7 @@ BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const Solver
     const Eigen::VectorXd& seed = target.seed ? *target.seed : nominal_seed_;
     try {
       robot_.check_configuration(seed, "seed");
-      const Objective objective(robot_, target.pose);
+      const Objective objective(robot_, target.goal_to_reach());
       solver_.solve(objective, seed, options, ws, result);
     } catch (const InputError& error) {
       mark_invalid(result, robot_.dof(), i, error.what());

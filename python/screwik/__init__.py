@@ -19,11 +19,14 @@ option) are ValueError with the library's message.
 
 Robots: load_robot, robot_from_urdf_text, robot_from_model_text, builtin_robots, Robot.
 Solving: Solver, SolveResult, BatchResult, backends, default_chain.
+Goals beside the full pose (a position, an orientation, an axis, a tolerance box, weights): Goal,
+given to Solver.solve or, as a list, to Solver.solve_batch.
 Reachability maps on Dask: python3 -m screwik.reachability (the screwik.reachability module).
 """
 
 from ._screwik import (
     BatchResult,
+    Goal,
     Robot,
     SolveResult,
     Solver,
@@ -38,6 +41,7 @@ from ._screwik import (
 
 __all__ = [
     "BatchResult",
+    "Goal",
     "Robot",
     "SolveResult",
     "Solver",

@@ -7,6 +7,8 @@ namespace screwik::python {
 
 // Robot, load_robot, robot_from_urdf_text, robot_from_model_text, builtin_robots.
 void bind_robot(pybind11::module_& module);
+// Goal, which bind_solver's Solver takes.
+void bind_goal(pybind11::module_& module);
 // Solver, SolveResult, BatchResult, backends.
 void bind_solver(pybind11::module_& module);
 

@@ -13,5 +13,6 @@ PYBIND11_MODULE(_screwik, m) {
   options.disable_function_signatures();
   screwik::register_builtin_backends();
   screwik::python::bind_robot(m);
+  screwik::python::bind_goal(m);
   screwik::python::bind_solver(m);
 }

@@ -15,6 +15,7 @@
 #include "conversions.hpp"
 #include "screwik/batch.hpp"
 #include "screwik/error.hpp"
+#include "screwik/goal.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/pose_error.hpp"
 #include "screwik/registry.hpp"
@@ -140,10 +141,12 @@ class PySolver {
   }
 
   Result solve(const py::handle& target, const py::handle& seed) {
-    const Eigen::Matrix4d pose = target_pose(target, "target");
+    // Goal::pose throws InputError (ValueError) for a bad rotation.
+    const Goal goal = py::isinstance<Goal>(target) ? target.cast<Goal>()
+                                                   : Goal::pose(target_pose(target, "target"));
     const Eigen::VectorXd q0 =
         seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
-    const Objective objective(*robot_, pose);  // InputError (ValueError) for a bad rotation
+    const Objective objective(*robot_, goal);
     SolveResult result;
     {
       py::gil_scoped_release release;
@@ -233,8 +236,25 @@ class PySolver {
     return threads.cast<int>();
   }
 
-  // (N, 4, 4) poses or (N, 7) positions with quaternions, each checked (a rotation in SO(3)).
+  // (N, 4, 4) poses, (N, 7) positions with quaternions, each checked (a rotation in SO(3)), or a
+  // sequence of N Goals.
   std::vector<Target> batch_targets(const py::handle& targets) const {
+    if ((py::isinstance<py::list>(targets) || py::isinstance<py::tuple>(targets)) &&
+        py::len(targets) > 0 &&
+        py::isinstance<Goal>(py::reinterpret_borrow<py::sequence>(targets)[0])) {
+      const py::sequence sequence = py::reinterpret_borrow<py::sequence>(targets);
+      std::vector<Target> out;
+      out.reserve(sequence.size());
+      for (std::size_t i = 0; i < sequence.size(); ++i) {
+        if (!py::isinstance<Goal>(sequence[i])) {
+          throw py::value_error("targets[" + std::to_string(i) +
+                                "] is not a Goal (a list of targets is of Goals only)");
+        }
+        const Goal goal = sequence[i].cast<Goal>();
+        out.push_back({goal.pose(), std::nullopt, goal});
+      }
+      return out;
+    }
     const DoubleArray array = as_double_array(targets, "targets");
     const bool matrices = array.ndim() == 3 && array.shape(1) == 4 && array.shape(2) == 4;
     const bool position_quaternions = array.ndim() == 2 && array.shape(1) == 7;
@@ -433,15 +453,17 @@ void bind_solver(py::module_& m) {
       .def("solve", &PySolver::solve, py::arg("target"), py::arg("seed") = py::none(),
            R"(solve(target, seed=None) -> SolveResult
 
-target: a 4x4 pose, 7 values (x, y, z, qw, qx, qy, qz: the order of `screwik solve --pose`), or a
-(position, quaternion) pair; positions in the robot's length unit, the quaternion of norm 1.
+target: a 4x4 pose, 7 values (x, y, z, qw, qx, qy, qz: the order of `screwik solve --pose`), a
+(position, quaternion) pair, or a Goal; positions in the robot's length unit, the quaternion of
+norm 1. err_rot and err_pos are the goal's own measures (Goal.error).
 seed: dof joint values to start from; None: robot.nominal_configuration(). Releases the GIL.
 An unreachable target still returns its best q with its status; bad input is ValueError.)")
       .def("solve_batch", &PySolver::solve_batch, py::arg("targets"), py::arg("seeds") = py::none(),
            py::arg("threads") = py::none(), py::arg("progress") = py::none(),
            R"(solve_batch(targets, seeds=None, threads=None, progress=None) -> BatchResult
 
-targets: an (N, 4, 4) array of poses or an (N, 7) array of x, y, z, qw, qx, qy, qz.
+targets: an (N, 4, 4) array of poses, an (N, 7) array of x, y, z, qw, qx, qy, qz, or a list of N
+Goals.
 seeds: None (every target from robot.nominal_configuration()), an (N, dof) array, or a list of N
 entries, each None or dof values.
 threads: how many threads solve (None: every core). Each target is solved exactly as solve()

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,6 +59,35 @@ TEST(Batch, EqualsOneSolveAtATimeForAnyThreadCount) {
     const std::vector<SolveResult> batch = solve_batch(solver, robot, targets, options, threads);
     ASSERT_EQ(batch.size(), targets.size());
     for (std::size_t i = 0; i < targets.size(); ++i) expect_identical(batch[i], alone[i], i);
+  }
+}
+
+// Each target is solved for its goal, not for its pose: a batch of position, axis and bounded
+// goals gives what one solve of each gives.
+TEST(Batch, SolvesEachTargetsGoal) {
+  const Robot robot = builtin_robot("ur5");
+  const Solver solver = make_solver("lm");
+  std::vector<Target> targets = random_targets(robot, 30, 9, InitialGuess::kNominal);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    Eigen::Matrix4d turned = targets[i].pose;
+    turned.topLeftCorner<3, 3>() *= Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()).matrix();
+    Vector6d free_yaw;
+    free_yaw << 0, 0, 0, 0, 0, std::numeric_limits<double>::infinity();
+    targets[i].goal = i % 3 == 0   ? Goal::position(targets[i].pose.topRightCorner<3, 1>())
+                      : i % 3 == 1 ? Goal::met_by(GoalKind::kAxis, targets[i].pose)
+                                   : Goal::bounded(turned, free_yaw);
+    targets[i].pose = targets[i].goal->pose();
+  }
+  SolverOptions options;
+  options.max_restarts = 20;
+  const std::vector<SolveResult> batch = solve_batch(solver, robot, targets, options, 2);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const Goal goal = *targets[i].goal;
+    const SolveResult alone = solver.solve(Objective(robot, goal), *targets[i].seed, options);
+    expect_identical(batch[i], alone, i);
+    EXPECT_TRUE(
+        verify(robot, goal, batch[i].q, {options.tol_rot, 1e-9 * robot.length_scale()}).reached())
+        << "target " << i << " (" << to_string(goal.kind()) << ")";
   }
 }
 

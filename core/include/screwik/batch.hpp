@@ -52,8 +52,8 @@ class BatchSolver {
 
   int threads() const { return static_cast<int>(workspaces_.size()); }
 
-  // results[i] is the result of targets[i], from its seed or, without one, from the robot's
-  // nominal configuration. A target whose pose is not a rigid transform, or whose seed has the
+  // results[i] is the result of targets[i] (its goal, Target::goal_to_reach), from its seed or,
+  // without one, from the robot's nominal configuration. A target whose pose is not a rigid transform, or whose seed has the
   // wrong length or is not finite, gets kInvalidInput, NaN q and errors, and a message naming it;
   // so does a target left unsolved by a stop ("not solved: the batch was stopped"). One thread runs
   // on the calling thread; the others are started for the batch and joined before it returns.
