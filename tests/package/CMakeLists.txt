@@ -10,6 +10,13 @@ else()
 endif()
 # The consumers are built with this build's compiler and flags (e.g. the sanitizers').
 string(TOUPPER ${consumer_build_type} consumer_build_type_upper)
+# An ASan build's Python module needs the sanitizer runtime in /usr/bin/python3, which is not
+# instrumented: the Python step preloads it, as scripts/sanitizer-build.sh does for the pytest.
+set(python_preload "")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+    OUTPUT_VARIABLE python_preload OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
 set(common_arguments
   -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
   -DNATIVE_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/native_consumer
@@ -17,7 +24,8 @@ set(common_arguments
   -DBUILD_TYPE=${consumer_build_type}
   -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
   "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
-  "-DCXX_FLAGS_BUILD_TYPE=${CMAKE_CXX_FLAGS_${consumer_build_type_upper}}")
+  "-DCXX_FLAGS_BUILD_TYPE=${CMAKE_CXX_FLAGS_${consumer_build_type_upper}}"
+  "-DPYTHON_PRELOAD=${python_preload}")
 add_test(NAME package_consumer_sees_every_built_backend
   COMMAND ${CMAKE_COMMAND} ${common_arguments}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}

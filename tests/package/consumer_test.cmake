@@ -7,7 +7,8 @@
 # With LIBRARY_SOURCE (and LIBRARY_OPTIONS), BUILD_DIR is first configured from that source and
 # built, e.g. as shared libraries; the installed libraries' RPATH is then checked too.
 # CXX_FLAGS and CXX_FLAGS_BUILD_TYPE (optional) are the compiler flags of every build here, e.g.
-# the sanitizers' (scripts/sanitizer-build.sh).
+# the sanitizers' (scripts/sanitizer-build.sh); PYTHON_PRELOAD (optional) the sanitizer runtime
+# the Python step preloads into /usr/bin/python3.
 foreach(var BUILD_DIR CONSUMER_SOURCE NATIVE_CONSUMER_SOURCE WORK_DIR GENERATOR BUILD_TYPE
             CXX_COMPILER EXPECTED_LIBRARIES)
   if(NOT DEFINED ${var})
@@ -97,7 +98,13 @@ if(python_package AND EXISTS ${python_package}/screwik/__init__.py)
   # Lines, not ';' (a CMake list separator).
   set(python_code "import screwik\nimport screwik.reachability\nr = screwik.load_robot('ur5')\n\
 print('python:', screwik.Solver(r).solve(r.fk([0.1] * 6)).status)")
-  run("python import" ${run_env} PYTHONPATH=${python_package} /usr/bin/python3 -c "${python_code}")
+  set(python_env ${run_env})
+  if(PYTHON_PRELOAD)
+    # Leak detection off: CPython frees its own objects lazily at exit.
+    list(APPEND python_env LD_PRELOAD=${PYTHON_PRELOAD} ASAN_OPTIONS=detect_leaks=0)
+  endif()
+  run("python import" ${python_env} PYTHONPATH=${python_package} /usr/bin/python3 -c
+      "${python_code}")
   message(STATUS "python output:\n${output}")
   expect_line("python: converged")
 endif()
