@@ -17,6 +17,12 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
     OUTPUT_VARIABLE python_preload OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
+# A hang guard for the builds these tests make: a sanitized build compiles about twice as slowly
+# (package_shared_libraries took more than 900 s in the first ASan run, on a loaded machine).
+set(package_test_timeout 900)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(package_test_timeout 2400)
+endif()
 set(common_arguments
   -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
   -DNATIVE_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/native_consumer
@@ -32,7 +38,8 @@ add_test(NAME package_consumer_sees_every_built_backend
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test
     "-DEXPECTED_LIBRARIES=${SCREWIK_BUILT_BACKENDS}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
-set_tests_properties(package_consumer_sees_every_built_backend PROPERTIES TIMEOUT 900)
+set_tests_properties(package_consumer_sees_every_built_backend PROPERTIES
+  TIMEOUT ${package_test_timeout})
 
 # The same with screwik built as shared libraries: core, models and the native backends only,
 # so that it stays quick (a separate build tree of this source, without apps and tests).
@@ -47,4 +54,4 @@ add_test(NAME package_shared_libraries
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/shared_package_test
     -DEXPECTED_LIBRARIES=native
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
-set_tests_properties(package_shared_libraries PROPERTIES TIMEOUT 900)
+set_tests_properties(package_shared_libraries PROPERTIES TIMEOUT ${package_test_timeout})
