@@ -15,6 +15,7 @@ add_library(screwik_core
   src/length_unit.cpp
   src/solver.cpp
   src/selection.cpp
+  src/posture.cpp
   src/verification.cpp
   src/random_targets.cpp
   src/trajectory.cpp

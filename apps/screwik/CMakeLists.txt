@@ -7,6 +7,7 @@ add_executable(screwik
   robot_option.cpp
   number_list.cpp
   log_goal_flags.cpp
+  posture_flags.cpp
   target_pose.cpp
   json_values.cpp
   solver_flags.cpp

@@ -120,16 +120,17 @@ int run_paper(const PaperOptions& options) {
                     sim3_iterations);
   write_success_csv(simulation3, file("sim3_success.csv"));
 
-  // Simulation IV: the letter F on the UR5 with warm starts (Figures 5 and 6), no restarts: each
-  // point from the previous solution alone. tol_pos unset: 1e-9·L.
+  // Simulation IV: the letter F on the UR5 with warm starts (Figures 5 and 6), no restarts, near
+  // or random: each point from the previous solution alone. tol_pos unset: 1e-9·L.
   SolverOptions sim4;
   sim4.tol_rot = 1e-9;
   sim4.max_iterations = 100;
   sim4.max_restarts = 0;
   const Robot ur5 = builtin_robot("ur5");
   const Solver niccd = make_solver("niccd");
-  const Trajectory simulation4 = solve_trajectory(ur5, letter_f_path(100.0, 20.0, 1.0), niccd, sim4,
-                                                  ur5.nominal_configuration(), JumpThreshold{});
+  const Trajectory simulation4 =
+      solve_trajectory(ur5, letter_f_path(100.0, 20.0, 1.0), niccd, sim4,
+                       ur5.nominal_configuration(), TrackingOptions{.near_restarts = 0});
   {
     std::ofstream out(file("sim4_trajectory.csv"));
     write_trajectory_csv(ur5, simulation4, out);

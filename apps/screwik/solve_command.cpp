@@ -11,6 +11,7 @@
 #include "json_values.hpp"
 #include "log_goal_flags.hpp"
 #include "number_list.hpp"
+#include "posture_flags.hpp"
 #include "progress_bar.hpp"
 #include "robot_option.hpp"
 #include "screwik/backends.hpp"
@@ -42,6 +43,7 @@ struct SolveCommandOptions {
   bool all = false;
   LogGoalFlags log_goal;
   SolverFlags solver;
+  PostureFlags posture;
 };
 
 json solutions_to_json(std::span<const Solution> solutions) {
@@ -67,7 +69,8 @@ json result_to_json(const SolveResult& result, GoalKind goal, bool with_trace) {
               {"restart", result.restart},
               {"message", result.message},
               {"selected_by", to_string(result.selected_by)},
-              {"solutions_seen", result.solutions_seen}};
+              {"solutions_seen", result.solutions_seen},
+              {"posture_steps", result.posture_steps}};
   out["goal"] = to_string(goal);
   if (with_trace) {
     json trace = json::array();
@@ -104,6 +107,9 @@ void print_readable(const Robot& robot, const std::string& solver, GoalKind goal
   if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
   std::printf("  selected by %s among %d distinct solution(s) seen\n",
               to_string(result.selected_by), result.solutions_seen);
+  if (result.posture_steps > 0) {
+    std::printf("  posture: %d null-space step(s) kept\n", result.posture_steps);
+  }
   std::printf("  Err_R = %.3g (an angle of %.3g rad), Err_P = %.3g %s\n", result.err_rot,
               goal_angle(goal, result.err_rot), result.err_pos, unit.c_str());
   for (int i = 0; i < result.q.size() && i < robot.dof(); ++i) {
@@ -254,6 +260,7 @@ int run_solve(const SolveCommandOptions& options) {
   const Robot robot = options.robot.load();
   SolverOptions solver_options = options.solver.options(SolverOptions{}.tol_rot, std::nullopt);
   solver_options.record_trace = options.trace;
+  solver_options.posture = options.posture.options(robot);
   const Solver solver =
       make_checked_solver(options.backend, robot, options.solver.backend_settings());
 
@@ -356,6 +363,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   command->add_flag("--orthonormalize", options->orthonormalize,
                     "project target rotations onto SO(3) (SVD) instead of rejecting those off it");
   options->solver.add_to(*command, "seed of the restart generator (restart k uses its k-th seed)");
+  options->posture.add_to(*command);
   // SolverOptions{}'s defaults; with no time budget the answer does not depend on the machine.
   command->footer(
       "Defaults: --tol-rot 1e-9, --tol-pos 1e-9 L (L: the robot's length scale), up to " +

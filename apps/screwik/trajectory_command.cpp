@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "letter_f_path.hpp"
 #include "number_list.hpp"
+#include "posture_flags.hpp"
 #include "python_plot.hpp"
 #include "robot_option.hpp"
 #include "screwik/backends.hpp"
@@ -31,10 +32,11 @@ struct TrajectoryOptions {
   std::string backend = default_solver_chain();
   double rate_hz = 100.0;
   double duration_s = 20.0;
-  double jump_rad = JumpThreshold{}.jump_rad;
+  TrackingOptions tracking;
   std::string out = ".";
   bool plot = false;
   SolverFlags solver;
+  PostureFlags posture;
 };
 
 double millimetres_to_model(const Robot& robot) {
@@ -52,15 +54,15 @@ int run_trajectory(const TrajectoryOptions& options) {
       options.poses.empty()
           ? letter_f_path(options.rate_hz, options.duration_s, millimetres_to_model(robot))
           : read_pose_path_csv(options.poses);
-  const SolverOptions solver_options =
-      options.solver.options(SolverOptions{}.tol_rot, std::nullopt);
+  SolverOptions solver_options = options.solver.options(SolverOptions{}.tol_rot, std::nullopt);
+  solver_options.posture = options.posture.options(robot);
   const Solver solver =
       make_checked_solver(options.backend, robot, options.solver.backend_settings());
   const Eigen::VectorXd seed = options.seed.empty()
                                    ? robot.nominal_configuration()
                                    : parse_joint_values(options.seed, robot, "--seed");
   const Trajectory trajectory =
-      solve_trajectory(robot, path, solver, solver_options, seed, JumpThreshold{options.jump_rad});
+      solve_trajectory(robot, path, solver, solver_options, seed, options.tracking);
 
   const std::filesystem::path directory = options.out;
   std::filesystem::create_directories(directory);
@@ -71,15 +73,23 @@ int run_trajectory(const TrajectoryOptions& options) {
     write_trajectory_csv(robot, trajectory, out);
     if (!out) throw InputError("failed writing " + csv.string());
   }
-  for (const TrajectoryPoint& point : trajectory.points) {
-    if (point.jump) {
-      std::fprintf(stderr, "screwik: branch jump at t = %.3f s (a joint moved > %g rad)\n",
-                   point.target.t, options.jump_rad);
+  for (std::size_t i = 0; i < trajectory.points.size(); ++i) {
+    const TrajectoryPoint& point = trajectory.points[i];
+    if (point.branch_change) {
+      std::fprintf(stderr,
+                   "screwik: branch change at point %zu, t = %.3f s (a joint moved > %g rad from "
+                   "the last converged point; found by %s)\n",
+                   i, point.target.t, options.tracking.jump_rad, to_string(point.phase));
+    } else if (point.jump) {
+      std::fprintf(stderr,
+                   "screwik: branch jump at point %zu, t = %.3f s (a joint moved > %g rad)\n", i,
+                   point.target.t, options.tracking.jump_rad);
     }
   }
   const std::size_t count = trajectory.points.size();
-  std::printf("%s, solver %s: %zu points, %d converged, %d branch jumps\n", robot.name().c_str(),
-              solver.name().c_str(), count, trajectory.converged, trajectory.jumps);
+  std::printf("%s, solver %s: %zu points, %d converged, %d branch jumps, %zu branch changes\n",
+              robot.name().c_str(), solver.name().c_str(), count, trajectory.converged,
+              trajectory.jumps, trajectory.branch_changes.size());
   std::printf(
       "time per point: mean %.1f us, median %.1f us (paper, MATLAB: %.1f ms, %.0fx the mean)\n",
       trajectory.mean_solve_us, trajectory.median_solve_us, kPaperMillisecondsPerPoint,
@@ -122,18 +132,30 @@ void add_trajectory_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command
-      ->add_option("--jump-rad", options->jump_rad,
+      ->add_option("--jump-rad", options->tracking.jump_rad,
                    "a joint step above this (rad; prismatic: this x L / 2pi) is a branch jump")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--near-restarts", options->tracking.near_restarts,
+                   "after a failed warm start, restarts from seeds drawn near the previous "
+                   "solution, before the random ones (--max-restarts)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--near-radius-rad", options->tracking.near_radius_rad,
+                   "the largest offset of those seeds from the previous solution (rad; prismatic: "
+                   "this x L / 2pi)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_option("--out", options->out, "directory for trajectory.csv (and the plots)")
       ->capture_default_str();
   command->add_flag("--plot", options->plot,
                     "draw the path (desired vs achieved) and the joints against time, SVG and PNG");
-  // Warm starts, no restarts by default: each point starts from the previous solution, and a
-  // restart from a random seed, after a failed warm start, could land on another branch.
-  options->solver.max_restarts = 0;
-  options->solver.add_to(*command, "seed of the restart generator");
+  // Random restarts come only after the warm start and the near restarts fail, and choose the
+  // solution closest to the previous point (screwik/trajectory.hpp).
+  options->solver.add_to(*command, "seed of the near and random restarts' generator");
+  options->posture.add_to(*command);
   command->callback([options, &exit_code] { exit_code = run_trajectory(*options); });
 }
 

@@ -11,7 +11,7 @@ void write_trajectory_csv(const Robot& robot, const Trajectory& trajectory, std:
   for (const char* prefix : {"q", "dq", "ddq"}) {
     for (int j = 1; j <= robot.dof(); ++j) out << ',' << prefix << j;
   }
-  out << ",err_rot,err_pos,status,iterations,solve_us,jump,err_angle\n";
+  out << ",err_rot,err_pos,status,iterations,solve_us,jump,err_angle,branch_change,phase\n";
   out.precision(17);
   for (const TrajectoryPoint& point : trajectory.points) {
     const Eigen::Matrix4d& pose = point.target.pose;
@@ -24,7 +24,8 @@ void write_trajectory_csv(const Robot& robot, const Trajectory& trajectory, std:
     }
     out << ',' << point.err_rot << ',' << point.err_pos << ',' << to_string(point.status) << ','
         << point.iterations << ',' << point.solve_us << ',' << (point.jump ? 1 : 0) << ','
-        << rotation_angle(point.err_rot) << '\n';
+        << rotation_angle(point.err_rot) << ',' << (point.branch_change ? 1 : 0) << ','
+        << to_string(point.phase) << '\n';
   }
 }
 

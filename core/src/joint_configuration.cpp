@@ -99,4 +99,14 @@ void nearest_turn(const Robot& robot, Eigen::Ref<Eigen::VectorXd> q,
   }
 }
 
+void unwrap_toward(const Robot& robot, Eigen::Ref<Eigen::VectorXd> q,
+                   const Eigen::Ref<const Eigen::VectorXd>& reference, int first) {
+  nearest_turn(robot, q, reference, first);
+  for (Eigen::Index k = 0; k < q.size(); ++k) {
+    if (robot.joint(first + static_cast<int>(k)).is_continuous()) {
+      q[k] += kTwoPi * std::round((reference[k] - q[k]) / kTwoPi);
+    }
+  }
+}
+
 }  // namespace screwik

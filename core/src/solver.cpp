@@ -1,5 +1,6 @@
 #include "screwik/solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -10,6 +11,11 @@
 namespace screwik {
 
 namespace {
+
+// The first and smallest posture step, the largest joint move along the projected gradient (rad;
+// lengths / L times 2π would be the same scale, kept simple as the joint's own unit).
+constexpr double kFirstPostureStep = 0.1;
+constexpr double kSmallestPostureStep = 1e-3;
 
 // Preallocated distinct solutions per workspace: UR-type arms have up to 8, general 6R arms 16.
 constexpr std::size_t kReservedSolutions = 16;
@@ -75,17 +81,75 @@ std::unique_ptr<Solver::Workspace> Solver::make_workspace(const Robot& robot) co
   ws->seed.resize(robot.dof());
   ws->solutions.resize(kReservedSolutions, Solution{Eigen::VectorXd::Zero(robot.dof()), 0.0, 0.0});
   ws->kinematics.emplace(robot);
+  ws->posture.emplace(robot);
   return ws;
 }
 
 void Solver::solve(const Objective& objective, const Eigen::VectorXd& seed,
                    const SolverOptions& options, Workspace& ws, SolveResult& result) const {
   search(objective, seed, options, false, ws, result);
+  improve_posture(objective, options, ws, result);
 }
 
 void Solver::solve_all(const Objective& objective, const Eigen::VectorXd& seed,
                        const SolverOptions& options, Workspace& ws, SolveResult& result) const {
   search(objective, seed, options, true, ws, result);
+  improve_posture(objective, options, ws, result);
+}
+
+void Solver::improve_posture(const Objective& objective, const SolverOptions& options,
+                             Workspace& ws, SolveResult& result) const {
+  const PostureKind kind = options.posture.kind;
+  if (kind == PostureKind::kNone || !result.converged()) return;
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  const double searched_us = result.elapsed_us;
+  const auto elapsed_us = [&] {
+    return searched_us + std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+  };
+  const Robot& robot = objective.robot();
+  const std::optional<double>& budget = options.time_budget_ms;
+  const bool bounded = budget && *budget <= kLongestBudgetMs;
+  PostureWorkspace& posture = *ws.posture;
+  posture.prepare(robot, options.posture);
+  double cost = posture.cost(robot, kind, result.q);
+  double step = kFirstPostureStep;
+  for (int s = 0; s < options.posture.max_steps && step >= kSmallestPostureStep; ++s) {
+    if (bounded && elapsed_us() >= 1e3 * *budget) break;
+    if (!posture.descend(robot, kind, result.q)) break;
+    posture.trial = result.q;
+    posture.trial += (step / posture.direction.cwiseAbs().maxCoeff()) * posture.direction;
+    for (int j = 0; j < robot.dof(); ++j) {
+      const Joint& joint = robot.joint(j);
+      if (joint.has_limits)
+        posture.trial[j] = std::clamp(posture.trial[j], joint.lower, joint.upper);
+    }
+    bool converged = false;
+    for (std::size_t b = 0; b < chain_.size() && !converged; ++b) {
+      if (bounded) {
+        ws.run.time_budget_ms = std::max(*budget - 1e-3 * elapsed_us(), 0.0);
+      } else {
+        ws.run.time_budget_ms.reset();
+      }
+      chain_[b]->solve(objective, posture.trial, ws.run, *ws.backends[b], ws.attempt);
+      result.iterations += ws.attempt.iterations;
+      converged = ws.attempt.converged();
+    }
+    nearest_turn(robot, ws.attempt.q, result.q);
+    const double attempt_cost = converged ? posture.cost(robot, kind, ws.attempt.q) : cost;
+    if (converged && attempt_cost < cost) {
+      result.q = ws.attempt.q;
+      result.f = ws.attempt.f;
+      result.err_rot = ws.attempt.err_rot;
+      result.err_pos = ws.attempt.err_pos;
+      cost = attempt_cost;
+      ++result.posture_steps;
+      step = std::min(2.0 * step, kFirstPostureStep);
+    } else {
+      step *= 0.5;
+    }
+  }
+  result.elapsed_us = elapsed_us();
 }
 
 std::vector<Solution> Solver::solve_all(const Objective& objective, const Eigen::VectorXd& seed,
@@ -112,6 +176,17 @@ void Solver::search(const Objective& objective, const Eigen::VectorXd& seed,
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   };
   const Robot& robot = objective.robot();
+  result.posture_steps = 0;
+  if (options.posture.kind != PostureKind::kNone) {
+    std::string problem = posture_problem(robot, options.posture);
+    if (!problem.empty()) {
+      result = SolveResult();
+      result.q = Eigen::VectorXd::Constant(robot.dof(), std::numeric_limits<double>::quiet_NaN());
+      result.backend = name();
+      result.message = std::move(problem);
+      return;
+    }
+  }
   const Selection select = options.select;
   // Every criterion but first, and solve_all, go on after a solution converges.
   const bool searching = search_all || select != Selection::kFirst;

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
+#include <utility>
 
+#include "screwik/configuration_sampler.hpp"
 #include "screwik/error.hpp"
+#include "screwik/joint_configuration.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/pose_error.hpp"
 #include "screwik/product_of_exponentials.hpp"
@@ -34,21 +38,117 @@ void differentiate(std::vector<TrajectoryPoint>& points) {
 }
 
 bool is_jump(const Robot& robot, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
-             const JumpThreshold& threshold) {
+             double jump_rad) {
   for (int j = 0; j < robot.dof(); ++j) {
     const double bound = robot.joint(j).is_revolute()
-                             ? threshold.jump_rad
-                             : threshold.jump_rad * robot.length_scale() / (2.0 * std::numbers::pi);
+                             ? jump_rad
+                             : jump_rad * robot.length_scale() / (2.0 * std::numbers::pi);
     if (std::abs(to[j] - from[j]) > bound) return true;
   }
   return false;
 }
 
+// The solves of one path, with their workspace and options, reused from point to point.
+class Tracker {
+ public:
+  Tracker(const Robot& robot, const Solver& solver, const SolverOptions& options,
+          const TrackingOptions& tracking)
+      : robot_(robot),
+        solver_(solver),
+        once_(options),
+        search_(options),
+        tracking_(tracking),
+        workspace_(solver.make_workspace(robot)),
+        sampler_(options.random_seed),
+        near_seed_(robot.dof()) {
+    once_.max_restarts = 0;
+    once_.select = Selection::kFirst;
+    search_.select = Selection::kClosest;
+  }
+
+  // Solves `target` from `previous` (the last converged solution) into `result`, its q unwrapped
+  // toward `previous`. With `continuing`, a converged solution counts only within the jump
+  // threshold of `previous` until the random restarts; without (the first point), any does.
+  // Returns the phase that produced the result; iterations and time add up every attempt.
+  TrackingPhase track(const Objective& objective, const Eigen::VectorXd& previous, bool continuing,
+                      SolveResult& result) {
+    const auto accepted = [&](SolveResult& attempt) {
+      unwrap_toward(robot_, attempt.q, previous);
+      return attempt.converged() &&
+             !(continuing && is_jump(robot_, previous, attempt.q, tracking_.jump_rad));
+    };
+    solver_.solve(objective, previous, once_, *workspace_, result);
+    if (result.status == SolveStatus::kInvalidInput || accepted(result)) {
+      return TrackingPhase::kWarmStart;
+    }
+    int iterations = result.iterations;
+    double elapsed_us = result.elapsed_us;
+    const auto total = [&](TrackingPhase phase) {
+      result.iterations = iterations;
+      result.elapsed_us = elapsed_us;
+      return phase;
+    };
+    for (int k = 1; k <= tracking_.near_restarts; ++k) {
+      const double radius = tracking_.near_radius_rad * k / tracking_.near_restarts;
+      for (int j = 0; j < robot_.dof(); ++j) {
+        const Joint& joint = robot_.joint(j);
+        const double scale =
+            joint.is_revolute() ? 1.0 : robot_.length_scale() / (2.0 * std::numbers::pi);
+        double value = previous[j] + (2.0 * sampler_.uniform() - 1.0) * radius * scale;
+        if (joint.has_limits) value = std::clamp(value, joint.lower, joint.upper);
+        near_seed_[j] = value;
+      }
+      solver_.solve(objective, near_seed_, once_, *workspace_, attempt_);
+      iterations += attempt_.iterations;
+      elapsed_us += attempt_.elapsed_us;
+      if (accepted(attempt_)) {
+        std::swap(result, attempt_);
+        return total(TrackingPhase::kNearRestart);
+      }
+    }
+    if (search_.max_restarts <= 0) return total(TrackingPhase::kWarmStart);
+    solver_.solve(objective, previous, search_, *workspace_, attempt_);
+    iterations += attempt_.iterations;
+    elapsed_us += attempt_.elapsed_us;
+    accepted(attempt_);
+    // The closest solution of the search, unless the warm start's converged one is closer.
+    if (attempt_.converged() &&
+        (!result.converged() || configuration_distance(robot_, attempt_.q, previous) <
+                                    configuration_distance(robot_, result.q, previous))) {
+      std::swap(result, attempt_);
+      return total(TrackingPhase::kRandomRestart);
+    }
+    return total(TrackingPhase::kWarmStart);
+  }
+
+ private:
+  const Robot& robot_;
+  const Solver& solver_;
+  SolverOptions once_, search_;
+  TrackingOptions tracking_;
+  std::unique_ptr<Solver::Workspace> workspace_;
+  ConfigurationSampler sampler_;
+  Eigen::VectorXd near_seed_;
+  SolveResult attempt_;
+};
+
 }  // namespace
+
+const char* to_string(TrackingPhase phase) {
+  switch (phase) {
+    case TrackingPhase::kWarmStart:
+      return "warm_start";
+    case TrackingPhase::kNearRestart:
+      return "near_restart";
+    case TrackingPhase::kRandomRestart:
+      return "random_restart";
+  }
+  return "unknown";
+}
 
 Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& path,
                             const Solver& solver, const SolverOptions& options,
-                            const Eigen::VectorXd& seed, const JumpThreshold& threshold) {
+                            const Eigen::VectorXd& seed, const TrackingOptions& tracking) {
   if (path.size() < 2) {
     throw InputError("a trajectory needs at least two poses, got " + std::to_string(path.size()));
   }
@@ -59,16 +159,30 @@ Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& pa
                        " after " + std::to_string(path[i - 1].t));
     }
   }
+  if (!(tracking.jump_rad > 0.0)) {
+    throw InputError("tracking: jump_rad must be positive, got " +
+                     std::to_string(tracking.jump_rad));
+  }
+  if (tracking.near_restarts < 0 || !(tracking.near_radius_rad >= 0.0)) {
+    throw InputError("tracking: near_restarts and near_radius_rad must not be negative, got " +
+                     std::to_string(tracking.near_restarts) + " and " +
+                     std::to_string(tracking.near_radius_rad));
+  }
+  if (seed.size() != robot.dof()) {
+    throw InputError("trajectory seed: " + std::to_string(seed.size()) + " values for a robot of " +
+                     std::to_string(robot.dof()) + " joints");
+  }
   Trajectory trajectory;
   trajectory.points.reserve(path.size());
-  const std::unique_ptr<Solver::Workspace> workspace = solver.make_workspace(robot);
+  Tracker tracker(robot, solver, options, tracking);
   Workspace fk(robot);
   SolveResult result;
-  Eigen::VectorXd previous = seed;
+  Eigen::VectorXd converged = seed;  // the last converged solution (the seed before any)
+  bool have_converged = false;
   for (const TimedPose& target : path) {
     const Objective objective(robot, target.pose);
-    solver.solve(objective, previous, options, *workspace, result);
     TrajectoryPoint point;
+    point.phase = tracker.track(objective, converged, have_converged, result);
     point.target = target;
     point.q = result.q;
     const Eigen::Matrix4d& achieved = forward_kinematics(robot, result.q, fk);
@@ -79,10 +193,19 @@ Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& pa
     point.status = result.status;
     point.iterations = result.iterations;
     point.solve_us = result.elapsed_us;
-    point.jump = !trajectory.points.empty() && is_jump(robot, previous, result.q, threshold);
+    point.jump = !trajectory.points.empty() &&
+                 is_jump(robot, trajectory.points.back().q, result.q, tracking.jump_rad);
+    if (result.converged()) {
+      point.branch_change =
+          have_converged && is_jump(robot, converged, result.q, tracking.jump_rad);
+      converged = result.q;
+      have_converged = true;
+    }
+    if (point.branch_change) {
+      trajectory.branch_changes.push_back(static_cast<int>(trajectory.points.size()));
+    }
     trajectory.converged += result.converged();
     trajectory.jumps += point.jump;
-    previous = result.q;
     trajectory.points.push_back(std::move(point));
   }
   differentiate(trajectory.points);

@@ -1,5 +1,6 @@
 // `screwik trajectory`: the built-in letter F on the UR5 (every point solved, checked by FK
-// against its target), the CSV's shape, a --poses round trip, and malformed --poses files.
+// against its target), the CSV's shape, tracking past a branch end with the branch change
+// reported, a --poses round trip, and malformed --poses files.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -78,11 +79,15 @@ TEST_F(TrajectoryCommand, LetterFOnUr5IsSolvedAtEveryPointWithoutBranchJumps) {
       run_screwik({"trajectory", "--robot", "ur5", "--shape", "letter-f", "--out", dir.string()});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err.find("branch jump"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("branch change"), std::string::npos) << run.err;
   EXPECT_NE(run.out.find("5.7 ms"), std::string::npos) << "compares with the paper: " << run.out;
   const Csv csv = read_csv(dir / "trajectory.csv");
   ASSERT_EQ(csv.rows.size(), 2001u) << "20 s at 100 Hz, both ends included";
-  for (const char* name : {"t", "x", "y", "z", "qw", "qx", "qy", "qz", "q1", "q6", "dq1", "dq6",
-                           "ddq1", "ddq6", "err_rot", "err_pos", "status", "solve_us", "jump"}) {
+  for (const char* name : {"t",       "x",      "y",        "z",    "qw",
+                           "qx",      "qy",     "qz",       "q1",   "q6",
+                           "dq1",     "dq6",    "ddq1",     "ddq6", "err_rot",
+                           "err_pos", "status", "solve_us", "jump", "branch_change",
+                           "phase"}) {
     EXPECT_GE(csv.column(name), 0);
   }
   const Robot robot = builtin_robot("ur5");
@@ -111,11 +116,48 @@ TEST_F(TrajectoryCommand, LetterFOnUr5IsSolvedAtEveryPointWithoutBranchJumps) {
   EXPECT_NEAR(y_max - y_min, 120.0, 1e-3);
 }
 
-// Warm starts alone unless --max-restarts says otherwise, whatever the library's default.
-TEST_F(TrajectoryCommand, RestartsDefaultToNone) {
-  const ProcessResult help = run_screwik({"trajectory", "--help"});
-  ASSERT_EQ(help.exit_code, 0) << help.err;
-  EXPECT_EQ(help_default(help.out, "--max-restarts"), "0") << help.out;
+// The UR5 line, 200 mm in −z from Θ = 0.3: warm starts alone stalled after 11 points. The
+// command goes on past the end of the start branch, and reports the branch change with its point
+// index on stderr and in the branch_change column; every other step stays below the jump
+// threshold.
+TEST_F(TrajectoryCommand, TracksPastTheStartBranchAndReportsTheBranchChange) {
+  const Robot robot = builtin_robot("ur5");
+  const Eigen::Matrix4d start = forward_kinematics(robot, Eigen::VectorXd::Constant(6, 0.3));
+  const Eigen::Quaterniond rotation(Eigen::Matrix3d(start.topLeftCorner<3, 3>()));
+  std::ostringstream poses;
+  poses.precision(17);
+  poses << "t,x,y,z,qw,qx,qy,qz\n";
+  for (int k = 0; k <= 100; ++k) {
+    poses << 0.01 * k << ',' << start(0, 3) << ',' << start(1, 3) << ',' << start(2, 3) - 2.0 * k
+          << ',' << rotation.w() << ',' << rotation.x() << ',' << rotation.y() << ','
+          << rotation.z() << '\n';
+  }
+  const std::filesystem::path dir = test_directory();
+  write_file(dir / "line.csv", poses.str());
+  const ProcessResult run =
+      run_screwik({"trajectory", "--robot", "ur5", "--poses", (dir / "line.csv").string(), "--seed",
+                   "0.3 0.3 0.3 0.3 0.3 0.3", "--time-budget-ms", "1e13", "--out", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Csv csv = read_csv(dir / "trajectory.csv");
+  ASSERT_EQ(csv.rows.size(), 101u);
+  int converged = 0;
+  std::vector<std::size_t> changes;
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    const bool ok = csv.rows[i][static_cast<std::size_t>(csv.column("status"))] == "converged";
+    converged += ok;
+    if (csv.number(i, "branch_change") == 1.0) changes.push_back(i);
+    if (i > 0 && ok && csv.number(i, "branch_change") == 0.0 &&
+        csv.rows[i - 1][static_cast<std::size_t>(csv.column("status"))] == "converged") {
+      const Eigen::VectorXd step = joints(csv, i, 6) - joints(csv, i - 1, 6);
+      EXPECT_LE(step.cwiseAbs().maxCoeff(), 0.5) << "row " << i;
+    }
+  }
+  EXPECT_GE(converged, 55) << run.out;
+  ASSERT_EQ(changes.size(), 1u) << run.err;
+  EXPECT_GE(changes.front(), 10u);
+  EXPECT_NE(run.err.find("branch change at point " + std::to_string(changes.front())),
+            std::string::npos)
+      << run.err;
 }
 
 TEST_F(TrajectoryCommand, VelocitiesAreTheDerivativeOfThePositions) {

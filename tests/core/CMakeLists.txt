@@ -6,5 +6,6 @@ foreach(concept lie_group robot joint_configuration product_of_exponentials obje
 endforeach()
 target_link_libraries(core_allocation_test PRIVATE screwik_allocation_counter)
 screwik_add_test(core_batch_test BUILTIN_BACKENDS SOURCES batch_test.cpp)
+screwik_add_test(core_tracking_test BUILTIN_BACKENDS SOURCES tracking_test.cpp)
 screwik_add_test(core_batch_allocation_test SOURCES batch_allocation_test.cpp
   LIBS screwik::native screwik_allocation_counter)

@@ -1,5 +1,6 @@
-// solve_trajectory: warm starts, finite differences on non-uniform times, and branch-jump flags,
-// with a backend that knows the answers (support/oracle_backend.hpp).
+// solve_trajectory: warm starts, near restarts after a warm start off the branch, finite
+// differences on non-uniform times, and branch-jump and branch-change flags, with a backend that
+// knows the answers (support/oracle_backend.hpp).
 #include "screwik/trajectory.hpp"
 
 #include <gtest/gtest.h>
@@ -51,21 +52,33 @@ TEST(Trajectory, WarmStartsDifferencesAndOneBranchJump) {
   const Solver solver({oracle});
   const Eigen::VectorXd seed = Eigen::VectorXd::Constant(3, 0.05);
 
+  const TrackingOptions tracking{.near_restarts = 2, .near_radius_rad = 0.2};
   const Trajectory trajectory =
-      solve_trajectory(robot, path.poses, solver, no_restarts(), seed, JumpThreshold{});
+      solve_trajectory(robot, path.poses, solver, no_restarts(), seed, tracking);
 
   ASSERT_EQ(trajectory.points.size(), 5u);
   EXPECT_EQ(trajectory.converged, 5);
   EXPECT_EQ(trajectory.jumps, 1);
-  ASSERT_EQ(oracle->seeds.size(), 5u);
+  EXPECT_EQ(trajectory.branch_changes, std::vector<int>{3});
+  // Point 3's warm start lands off the branch: two near restarts follow, the k-th drawn within
+  // k/2 of the radius of point 2's solution; they land there too, which is then a branch change.
+  ASSERT_EQ(oracle->seeds.size(), 7u);
   EXPECT_EQ(oracle->seeds[0], seed);
+  for (std::size_t i = 1; i <= 3; ++i) EXPECT_EQ(oracle->seeds[i], q[i - 1]);  // warm starts
+  for (int k = 1; k <= 2; ++k) {
+    const Eigen::VectorXd offset = oracle->seeds[3 + static_cast<std::size_t>(k)] - q[2];
+    EXPECT_GT(offset.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_LE(offset.cwiseAbs().maxCoeff(), 0.1 * k + 1e-15) << k;
+  }
+  EXPECT_EQ(oracle->seeds[6], q[3]);
   for (std::size_t i = 0; i < 5; ++i) {
     const TrajectoryPoint& point = trajectory.points[i];
-    if (i > 0) EXPECT_EQ(oracle->seeds[i], trajectory.points[i - 1].q);  // warm start
     EXPECT_LT((point.q - q[i]).norm(), 1e-12);
     EXPECT_EQ(point.jump, i == 3) << i;
+    EXPECT_EQ(point.branch_change, i == 3) << i;
+    EXPECT_EQ(point.phase, TrackingPhase::kWarmStart) << i;
     EXPECT_EQ(point.status, SolveStatus::kConverged);
-    EXPECT_EQ(point.iterations, 1);
+    EXPECT_EQ(point.iterations, i == 3 ? 3 : 1) << i;  // every run of the point adds up
     EXPECT_EQ(point.target.t, t[i]);
     EXPECT_LT(point.err_rot, 1e-12);
     EXPECT_LT(point.err_pos, 1e-9);
@@ -96,8 +109,8 @@ TEST(Trajectory, PrismaticJumpThresholdScalesWithTheRobotSize) {
   q[2][2] = q[1][2] + 1.1 * bound;  // above it: a jump
   const Path path = path_through(robot, q, {0.0, 1.0, 2.0});
   const Solver solver({std::make_shared<test::OracleBackend>("oracle", q)});
-  const Trajectory trajectory =
-      solve_trajectory(robot, path.poses, solver, no_restarts(), q[0], JumpThreshold{0.5});
+  const Trajectory trajectory = solve_trajectory(robot, path.poses, solver, no_restarts(), q[0],
+                                                 TrackingOptions{.jump_rad = 0.5});
   EXPECT_FALSE(trajectory.points[1].jump);
   EXPECT_TRUE(trajectory.points[2].jump);
   EXPECT_EQ(trajectory.jumps, 1);
@@ -110,7 +123,7 @@ TEST(Trajectory, UnreachedPointsKeepTheirStatusAndAreNotCounted) {
   path.poses[1].pose(0, 3) += 50.0;  // 50 mm off every answer the oracle knows
   const Solver solver({std::make_shared<test::OracleBackend>("oracle", q)});
   const Trajectory trajectory =
-      solve_trajectory(robot, path.poses, solver, no_restarts(), q[0], JumpThreshold{});
+      solve_trajectory(robot, path.poses, solver, no_restarts(), q[0], TrackingOptions{});
   EXPECT_EQ(trajectory.converged, 1);
   EXPECT_EQ(trajectory.points[1].status, SolveStatus::kLocalMinimum);
   EXPECT_NEAR(trajectory.points[1].err_pos, 50.0, 1e-9);
@@ -121,11 +134,11 @@ TEST(Trajectory, RejectsPathsTooShortOrOutOfOrder) {
   const std::vector<Eigen::VectorXd> q(2, Eigen::VectorXd::Zero(3));
   const Solver solver({std::make_shared<test::OracleBackend>("oracle", q)});
   const Path one = path_through(robot, {q[0]}, {0.0});
-  EXPECT_THROW(solve_trajectory(robot, one.poses, solver, no_restarts(), q[0], JumpThreshold{}),
+  EXPECT_THROW(solve_trajectory(robot, one.poses, solver, no_restarts(), q[0], TrackingOptions{}),
                InputError);
   const Path backwards = path_through(robot, q, {1.0, 1.0});
   EXPECT_THROW(
-      solve_trajectory(robot, backwards.poses, solver, no_restarts(), q[0], JumpThreshold{}),
+      solve_trajectory(robot, backwards.poses, solver, no_restarts(), q[0], TrackingOptions{}),
       InputError);
 }
 

@@ -47,4 +47,10 @@ double solution_distance(const Robot& robot, const Eigen::Ref<const Eigen::Vecto
 void nearest_turn(const Robot& robot, Eigen::Ref<Eigen::VectorXd> q,
                   const Eigen::Ref<const Eigen::VectorXd>& reference, int first = 0);
 
+// Moves each joint of q that spans a full turn by whole turns to the value nearest `reference`:
+// continuous joints without bound (so q may leave (−π, π]; a tracked path stays continuous),
+// limited joints as nearest_turn does, within their limits.
+void unwrap_toward(const Robot& robot, Eigen::Ref<Eigen::VectorXd> q,
+                   const Eigen::Ref<const Eigen::VectorXd>& reference, int first = 0);
+
 }  // namespace screwik

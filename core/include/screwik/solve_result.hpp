@@ -60,6 +60,7 @@ struct SolveResult {
   int restarts = 0;     // how many restarts the Solver made in all (0 for a single backend)
   Selection selected_by = Selection::kFirst;  // the Solver's criterion that chose q
   int solutions_seen = 0;  // distinct converged solutions seen (a single backend: 1 or 0)
+  int posture_steps = 0;   // the Solver's posture steps kept (SolverOptions::posture)
   std::vector<TraceEntry> trace;
 
   bool converged() const { return status == SolveStatus::kConverged; }

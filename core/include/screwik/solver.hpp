@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "screwik/backend.hpp"
+#include "screwik/posture.hpp"
 #include "screwik/selection.hpp"
 #include "screwik/workspace.hpp"
 
@@ -54,6 +55,12 @@ struct SolverOptions {
   bool record_trace = false;
   // Which converged solution to return (selection.hpp); all but kFirst search the whole budget.
   Selection select = Selection::kFirst;
+  // A secondary objective (posture.hpp), improved after the solve converges: each step moves along
+  // its gradient projected onto the null space of the pose's Jacobian, then runs the chain once
+  // from there, and is kept only when that converges (the goal stays within the tolerances, by
+  // screwik's FK) and the cost went down. Every goal kind takes it; the projection keeps the whole
+  // pose, so for a goal that leaves components free it explores only part of the freedom.
+  PostureOptions posture;
 
   // The options of each backend run, without a time budget (the Solver gives each run what is
   // left of time_budget_ms).
@@ -87,6 +94,7 @@ class Solver {
     std::vector<Solution> solutions;
     int solutions_found = 0;
     std::optional<screwik::Workspace> kinematics;  // for the Jacobian measures
+    std::optional<PostureWorkspace> posture;
   };
   std::unique_ptr<Workspace> make_workspace(const Robot& robot) const;
 
@@ -97,7 +105,10 @@ class Solver {
   // converged solutions met (kFirst: 1 or 0); status time_limit when the budget ran out before any
   // converged. With kClosest, limited joints that span a full turn are moved by whole turns to
   // the representative nearest the seed (nearest_turn). Bad input (a seed, an option, a workspace
-  // for another robot) is kInvalidInput with a message, never an exception.
+  // for another robot, posture options that do not fit the robot) is kInvalidInput with a message,
+  // never an exception. With a posture, the converged result is then improved as
+  // SolverOptions::posture says, within what is left of the time budget; `posture_steps` counts
+  // the steps kept.
   void solve(const Objective& objective, const Eigen::VectorXd& seed, const SolverOptions& options,
              Workspace& workspace, SolveResult& result) const;
   SolveResult solve(const Objective& objective, const Eigen::VectorXd& seed,
@@ -115,6 +126,8 @@ class Solver {
  private:
   void search(const Objective& objective, const Eigen::VectorXd& seed, const SolverOptions& options,
               bool search_all, Workspace& workspace, SolveResult& result) const;
+  void improve_posture(const Objective& objective, const SolverOptions& options,
+                       Workspace& workspace, SolveResult& result) const;
 
   std::vector<std::shared_ptr<const Backend>> chain_;
 };

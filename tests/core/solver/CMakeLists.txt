@@ -1,2 +1,3 @@
 screwik_add_test(core_solver_test BUILTIN_BACKENDS SOURCES solver_test.cpp)
 screwik_add_test(core_solver_selection_test BUILTIN_BACKENDS SOURCES selection_test.cpp)
+screwik_add_test(core_solver_posture_test BUILTIN_BACKENDS SOURCES posture_test.cpp)

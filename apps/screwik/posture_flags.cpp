@@ -1,0 +1,36 @@
+#include "posture_flags.hpp"
+
+#include "number_list.hpp"
+#include "screwik/error.hpp"
+
+namespace screwik::cli {
+
+void PostureFlags::add_to(CLI::App& command) {
+  command
+      .add_option("--posture", kind,
+                  "secondary objective once the goal is met, in the goal's null space: "
+                  "preferred (weighted distance to --preferred, Liegeois' 1/range^2 weights by "
+                  "default) or manipulability (increased)")
+      ->check(CLI::IsMember({"none", "preferred", "manipulability"}))
+      ->capture_default_str();
+  command.add_option("--preferred", preferred,
+                     "--posture preferred: the configuration \"q1 ... qn\" (default: mid-limits)");
+  command.add_option("--posture-weights", weights,
+                     "--posture preferred: the weights \"w1 ... wn\" >= 0 (default: 1/range^2, 0 "
+                     "without limits)");
+}
+
+PostureOptions PostureFlags::options(const Robot& robot) const {
+  PostureOptions options;
+  options.kind = *parse_posture_kind(kind);
+  if (options.kind != PostureKind::kPreferred && (!preferred.empty() || !weights.empty())) {
+    throw InputError("--preferred and --posture-weights go with --posture preferred");
+  }
+  if (!preferred.empty()) options.preferred = parse_joint_values(preferred, robot, "--preferred");
+  if (!weights.empty()) options.weights = parse_joint_values(weights, robot, "--posture-weights");
+  const std::string problem = posture_problem(robot, options);
+  if (!problem.empty()) throw InputError("--posture: " + problem);
+  return options;
+}
+
+}  // namespace screwik::cli

@@ -1,0 +1,67 @@
+// A secondary objective for redundant arms, minimised in the null space of the goal once the goal
+// is met (docs/tracking.md): the distance to a preferred configuration weighted by 1/range²
+// (Liégeois' joint-limit measure), or the manipulability of selection.hpp, to be increased.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "screwik/robot.hpp"
+#include "screwik/workspace.hpp"
+
+namespace screwik {
+
+enum class PostureKind {
+  kNone,            // no secondary objective
+  kPreferred,       // (1/n) Σ w_i (θ_i − c_i)², to decrease
+  kManipulability,  // σ_1⋯σ_r of the scaled body Jacobian (jacobian_measures), to increase
+};
+// "none", "preferred", "manipulability".
+const char* to_string(PostureKind kind);
+// The kind of that name; nullopt for any other text.
+std::optional<PostureKind> parse_posture_kind(std::string_view name);
+
+struct PostureOptions {
+  PostureKind kind = PostureKind::kNone;
+  // kPreferred: the configuration c; empty means the middle of the limits (0 without limits).
+  Eigen::VectorXd preferred;
+  // kPreferred: the weights w_i ≥ 0; empty means 1/(upper − lower)², 0 for a joint without limits
+  // (Liégeois' measure is then (1/n) Σ ((θ_i − c_i)/range_i)²).
+  Eigen::VectorXd weights;
+  // The null-space steps tried at most after the goal is met.
+  int max_steps = 30;
+};
+
+// Empty when `options` fit `robot`, else what is wrong, naming the field (a preferred or weights
+// vector of the wrong size, a value not finite, a negative weight, a negative max_steps).
+std::string posture_problem(const Robot& robot, const PostureOptions& options);
+
+// The scratch of the posture steps for one robot; after construction nothing here allocates.
+class PostureWorkspace {
+ public:
+  explicit PostureWorkspace(const Robot& robot);
+
+  // Takes c and w from `options` (or their defaults); options must have no posture_problem.
+  void prepare(const Robot& robot, const PostureOptions& options);
+
+  // The cost to decrease at q: kPreferred the weighted distance, kManipulability −σ_1⋯σ_r,
+  // kNone 0. Allocates nothing.
+  double cost(const Robot& robot, PostureKind kind, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+  // `direction` = −N ∇cost at q, N the projector onto the null space of the 6×n space Jacobian
+  // (linear rows divided by L): to first order a move along it keeps the tool's pose. Returns
+  // false when that projection vanishes (no self-motion lowers the cost, e.g. a 6-joint arm away
+  // from singularities). kManipulability's gradient is by central differences. Allocates nothing.
+  bool descend(const Robot& robot, PostureKind kind, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+  Eigen::VectorXd direction, trial;
+
+ private:
+  Eigen::VectorXd centre_, weights_, gradient_, probe_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_;
+  Workspace kinematics_;
+};
+
+}  // namespace screwik
