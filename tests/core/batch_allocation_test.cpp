@@ -31,6 +31,27 @@ TEST(BatchAllocation, OneThreadAllocatesNothingAfterWarmUp) {
   EXPECT_EQ(count, 0);
 }
 
+// The posture steps after each solve (a redundant arm, the manipulability increased) allocate
+// nothing either.
+TEST(BatchAllocation, PostureStepsAllocateNothing) {
+  BackendRegistry registry;
+  register_native_backends(registry);
+  const Solver solver({registry.make("lm")});
+  const Robot robot = builtin_robot("wam7r");
+  const std::vector<Target> targets = random_targets(robot, 20, 5, InitialGuess::kRandom);
+  SolverOptions options;
+  options.max_restarts = 20;
+  options.posture.kind = PostureKind::kManipulability;
+  BatchSolver batch(solver, robot, 1);
+  std::vector<SolveResult> results;
+  batch.solve(targets, options, results);  // warm-up
+  int steps = 0;
+  for (const SolveResult& result : results) steps += result.posture_steps;
+  EXPECT_GT(steps, 0) << "no posture step was kept: the test shows less";
+  const long count = test::allocations_during([&] { batch.solve(targets, options, results); });
+  EXPECT_EQ(count, 0);
+}
+
 // With helper threads, starting them allocates, but no more for four times the targets.
 TEST(BatchAllocation, TwoThreadsAllocateNothingPerTarget) {
   BackendRegistry registry;
