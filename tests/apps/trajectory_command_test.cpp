@@ -199,6 +199,33 @@ TEST_F(TrajectoryCommand, PosesFileRoundTripsThroughTheSolver) {
   }
 }
 
+// --posture runs after every point's solve and keeps every point on its target (by FK); a
+// --preferred without --posture preferred, or of the wrong size, is a clear error.
+TEST_F(TrajectoryCommand, PostureKeepsEveryPointOnItsTarget) {
+  const std::filesystem::path dir = test_directory();
+  const ProcessResult run =
+      run_screwik({"trajectory", "--robot", "ur5", "--duration-s", "1", "--rate-hz", "20",
+                   "--posture", "manipulability", "--out", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Csv csv = read_csv(dir / "trajectory.csv");
+  const Robot robot = builtin_robot("ur5");
+  for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+    EXPECT_EQ(csv.rows[i][static_cast<std::size_t>(csv.column("status"))], "converged");
+    const PoseError error =
+        pose_error(forward_kinematics(robot, joints(csv, i, robot.dof())), target_pose(csv, i));
+    EXPECT_LE(error.position, 10 * 1e-9 * robot.length_scale()) << "row " << i;
+  }
+  const ProcessResult unpaired = run_screwik(
+      {"trajectory", "--robot", "ur5", "--preferred", "0 0 0 0 0 0", "--out", dir.string()});
+  EXPECT_EQ(unpaired.exit_code, 1);
+  EXPECT_NE(unpaired.err.find("go with --posture preferred"), std::string::npos) << unpaired.err;
+  const ProcessResult short_vector =
+      run_screwik({"trajectory", "--robot", "ur5", "--posture", "preferred", "--preferred", "0 0",
+                   "--out", dir.string()});
+  EXPECT_EQ(short_vector.exit_code, 1);
+  EXPECT_NE(short_vector.err.find("--preferred"), std::string::npos) << short_vector.err;
+}
+
 TEST_F(TrajectoryCommand, MalformedPosesFilesAreClearErrors) {
   const std::filesystem::path dir = test_directory();
   const std::vector<std::pair<std::string, std::string>> cases = {
