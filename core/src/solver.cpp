@@ -12,8 +12,8 @@ namespace screwik {
 
 namespace {
 
-// The first and smallest posture step, the largest joint move along the projected gradient (rad;
-// lengths / L times 2π would be the same scale, kept simple as the joint's own unit).
+// The first and the smallest posture step: the largest joint move along the projected gradient,
+// in the joint's own unit (radians for revolute joints).
 constexpr double kFirstPostureStep = 0.1;
 constexpr double kSmallestPostureStep = 1e-3;
 
