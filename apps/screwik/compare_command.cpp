@@ -51,31 +51,30 @@ struct CompareOptions {
   SolverFlags solver;
 };
 
-// The peer of a goal: NR_JL for the pose, LMA for a position, an orientation or weights, none for
-// an axis or bounds.
-const char* peer_of(GoalKind goal) {
-  if (goal == GoalKind::kPose) return kPeer;
-  return goal == GoalKind::kAxis || goal == GoalKind::kBounded ? "" : kGoalPeer;
+// Whether `backend` is registered and takes the goal (Backend::goal_problem).
+bool takes_goal(const std::string& backend, GoalKind goal) {
+  const BackendRegistry& registry = BackendRegistry::global();
+  return registry.contains(backend) && registry.make(backend)->goal_problem(goal).empty();
 }
 
-// Whether a default backend takes the goal: coordinate descent does not take bounded and weighted
-// goals (goal.hpp).
-bool takes_goal(const std::string& backend, GoalKind goal) {
-  const bool coordinate_descent = backend == "ccd" || backend == "iccd" || backend == "niccd";
-  return !coordinate_descent || (goal != GoalKind::kBounded && goal != GoalKind::kWeighted);
+// The peer of a goal: KDL's NR_JL when it takes the goal (the pose), else its LMA when it does,
+// else none.
+std::string peer_of(GoalKind goal) {
+  for (const char* peer : {kPeer, kGoalPeer}) {
+    if (takes_goal(peer, goal)) return peer;
+  }
+  return {};
 }
 
 std::vector<std::string> default_backends(GoalKind goal) {
-  const BackendRegistry& registry = BackendRegistry::global();
   std::vector<std::string> names = {default_solver_chain()};
   for (const char* name : kDefaultBackends) {
-    if (registry.contains(name) && takes_goal(name, goal) &&
-        std::find(names.begin(), names.end(), name) == names.end()) {
+    if (takes_goal(name, goal) && std::find(names.begin(), names.end(), name) == names.end()) {
       names.emplace_back(name);
     }
   }
   const std::string peer = peer_of(goal);
-  if (!peer.empty() && registry.contains(peer)) names.push_back(peer);
+  if (!peer.empty()) names.push_back(peer);
   return names;
 }
 

@@ -84,6 +84,10 @@ void Backend::solve(const Objective& given, const Eigen::VectorXd& seed, const R
                      "' (make one per robot: robots are told apart by content, not by name)");
     return;
   }
+  if (const std::string problem = goal_problem(objective.goal().kind()); !problem.empty()) {
+    monitor.fail(SolveStatus::kInvalidInput, problem);
+    return;
+  }
   result.q.resize(robot.dof());
   RunEnd end;
   try {

@@ -3,6 +3,8 @@
 // left out. (The paper's nr, ccd, iccd and niccd have their own tests in tests/backends/native.)
 #include "support/backend_conformance.hpp"
 
+#include <algorithm>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -79,36 +81,57 @@ int min_goal_successes(const std::string& backend, GoalKind goal, const std::str
   return 20;
 }
 
-// Every goal kind through every backend that claims it, on a revolute (ur5) and a mixed (stanford)
-// robot.
-std::vector<GoalCase> goal_cases() {
-  struct Claim {
-    const char* backend;
-    int max_iterations;
-    std::vector<GoalKind> goals;
-  };
+// The goals each backend claims, with the iterations its goal cases get.
+struct Claim {
+  const char* backend;
+  int max_iterations;
+  std::vector<GoalKind> goals;
+};
+
+std::vector<Claim> goal_claims() {
   const std::vector<GoalKind> sinusoidal = {GoalKind::kPose, GoalKind::kPosition,
                                             GoalKind::kOrientation, GoalKind::kAxis};
   std::vector<GoalKind> every = sinusoidal;
   every.push_back(GoalKind::kBounded);
   every.push_back(GoalKind::kWeighted);
-  const std::vector<Claim> claims = {
-      {"lm", 100, every},
-      {"nr", 100, every},
-      {"ccd", 1000, sinusoidal},
-      {"iccd", 1000, sinusoidal},
-      {"niccd", 200, sinusoidal},
-      {"ceres-lm", 200, every},
-      {"ceres-dogleg", 200, every},
-      {"nlopt-lbfgs", 1000, every},
-      {"nlopt-slsqp", 1000, every},
-      {"nlopt-tnewton", 1000, every},
-      {"kdl-lma",
-       300,
-       {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation, GoalKind::kWeighted}},
-      {"kdl-nr-jl", 300, {GoalKind::kPose}}};
+  return {{"lm", 100, every},
+          {"nr", 100, every},
+          {"ccd", 1000, sinusoidal},
+          {"iccd", 1000, sinusoidal},
+          {"niccd", 200, sinusoidal},
+          {"ceres-lm", 200, every},
+          {"ceres-dogleg", 200, every},
+          {"nlopt-lbfgs", 1000, every},
+          {"nlopt-slsqp", 1000, every},
+          {"nlopt-tnewton", 1000, every},
+          {"kdl-lma",
+           300,
+           {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation, GoalKind::kWeighted}},
+          {"kdl-nr-jl", 300, {GoalKind::kPose}}};
+}
+
+// A backend's goal_problem is empty for exactly the goals it claims (compare and the chains rely
+// on it to choose backends).
+TEST(GoalClaims, MatchGoalProblem) {
+  for (const Claim& claim : goal_claims()) {
+    if (!registry().contains(claim.backend)) continue;
+    const std::unique_ptr<Backend> backend = registry().make(claim.backend);
+    for (const GoalKind goal : {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation,
+                                GoalKind::kAxis, GoalKind::kBounded, GoalKind::kWeighted}) {
+      const bool claimed =
+          std::find(claim.goals.begin(), claim.goals.end(), goal) != claim.goals.end();
+      const std::string problem = backend->goal_problem(goal);
+      EXPECT_EQ(problem.empty(), claimed)
+          << claim.backend << "/" << to_string(goal) << ": " << problem;
+    }
+  }
+}
+
+// Every goal kind through every backend that claims it, on a revolute (ur5) and a mixed (stanford)
+// robot.
+std::vector<GoalCase> goal_cases() {
   std::vector<GoalCase> cases;
-  for (const Claim& claim : claims) {
+  for (const Claim& claim : goal_claims()) {
     for (const GoalKind goal : claim.goals) {
       for (const char* robot : {"ur5", "stanford"}) {
         cases.push_back({claim.backend, goal, robot, claim.max_iterations,

@@ -268,6 +268,19 @@ class KdlBackend final : public Backend {
                    parameters_.slice_iterations);
   }
 
+  std::string goal_problem(GoalKind kind) const override {
+    const bool takes = method_ == Method::kNrJl
+                           ? kind == GoalKind::kPose
+                           : kind != GoalKind::kAxis && kind != GoalKind::kBounded;
+    if (takes) return {};
+    return "backend '" + name() + "' cannot solve the '" + to_string(kind) + "' goal: " +
+           (method_ == Method::kNrJl
+                ? "it solves only the pose goal (kdl-lma takes position, orientation and weighted "
+                  "goals)"
+                : "it solves the pose, position, orientation and weighted goals (its task-space "
+                  "weights cannot free a spin about a tool axis nor hold a bound)");
+  }
+
  protected:
   std::unique_ptr<BackendWorkspace> create_workspace(const Robot& robot) const override {
     if (method_ == Method::kNrJl) return std::make_unique<NrJlWorkspace>(robot);
@@ -304,18 +317,6 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
   const Robot& robot = objective.robot();
   const double k = ws.length_factor;
   const Goal& goal = objective.goal();
-  const GoalKind kind = goal.kind();
-  if (kind == GoalKind::kAxis || kind == GoalKind::kBounded ||
-      (method_ == Method::kNrJl && kind != GoalKind::kPose)) {
-    // Backend::solve reports it as invalid_input.
-    throw InputError("backend '" + name() + "' cannot solve the '" + to_string(kind) + "' goal: " +
-                     (method_ == Method::kNrJl
-                          ? "it solves only the pose goal (kdl-lma takes position, orientation and "
-                            "weighted goals)"
-                          : "it solves the pose, position, orientation and weighted goals (its "
-                            "task-space weights cannot free a spin about a tool axis nor hold a "
-                            "bound)"));
-  }
   LmaTask task;
   KDL::Frame target = to_kdl_frame(objective.target(), k);
   if (method_ == Method::kLma) {

@@ -53,6 +53,15 @@ NativeBackend::NativeBackend(BackendInfo info, const NiccdOptions& parameters)
 
 void NativeBackend::check_robot(const Robot& robot) const { check_native_dof(robot, name()); }
 
+std::string NativeBackend::goal_problem(GoalKind kind) const {
+  if (takes_log_error_goals() || (kind != GoalKind::kBounded && kind != GoalKind::kWeighted)) {
+    return {};
+  }
+  return "backend '" + name() + "' cannot solve the '" + to_string(kind) +
+         "' goal: coordinate descent needs an objective sinusoidal in each joint, and the log-map "
+         "error is not (use lm, nr, ceres-* or nlopt-*)";
+}
+
 std::unique_ptr<BackendWorkspace> NativeBackend::create_workspace(const Robot& robot) const {
   return std::make_unique<NativeWorkspace>(robot);
 }
@@ -60,13 +69,6 @@ std::unique_ptr<BackendWorkspace> NativeBackend::create_workspace(const Robot& r
 RunEnd NativeBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
                           const RunOptions& options, BackendWorkspace& workspace,
                           SolveMonitor& monitor, Eigen::VectorXd& q) const {
-  const Goal& goal = objective.goal();
-  if (goal.uses_log_error() && !takes_log_error_goals()) {
-    // Backend::solve reports it as invalid_input.
-    throw InputError("backend '" + name() + "' cannot solve the '" + to_string(goal.kind()) +
-                     "' goal: coordinate descent needs an objective sinusoidal in each joint, and "
-                     "the log-map error is not (use lm, nr, ceres-* or nlopt-*)");
-  }
   NativeWorkspace& ws = static_cast<NativeWorkspace&>(workspace);
   const Robot& robot = objective.robot();
   Workspace& kin = ws.kinematics;

@@ -26,6 +26,7 @@ struct IterationState {
 class NativeBackend : public Backend {
  public:
   void check_robot(const Robot& robot) const override;
+  std::string goal_problem(GoalKind kind) const override;
 
  protected:
   // `parameters` hold every native option; nr and ccd use epsilon_2 and stall_iterations only.

@@ -78,12 +78,20 @@ class Backend {
   // Throws InputError when the backend cannot handle this robot (e.g. too many joints).
   virtual void check_robot(const Robot& robot) const { (void)robot; }
 
+  // Why this backend cannot solve goals of `kind` (naming the backend and the goal), or empty when
+  // it can. Backend::solve answers such a goal with SolveStatus::kInvalidInput and this reason.
+  virtual std::string goal_problem(GoalKind kind) const {
+    (void)kind;
+    return {};
+  }
+
   // A workspace for `robot`, after check_robot. It keeps no reference to `robot`, only its
   // fingerprint.
   std::unique_ptr<BackendWorkspace> make_workspace(const Robot& robot) const;
 
   // Solves from `seed`. Never throws on bad input: a seed of the wrong size or with NaN, an
-  // invalid λ or tolerance, or a workspace made for another robot or backend comes back as
+  // invalid λ or tolerance, a goal the backend cannot solve (goal_problem), or a workspace made
+  // for another robot or backend comes back as
   // SolveStatus::kInvalidInput with a message. A returned q is always within the limits, with
   // continuous joints in (−π, π]; `converged` means screwik's FK of q meets the tolerances.
   void solve(const Objective& objective, const Eigen::VectorXd& seed, const RunOptions& options,
@@ -98,8 +106,9 @@ class Backend {
   // A new workspace for `robot` (already accepted by check_robot).
   virtual std::unique_ptr<BackendWorkspace> create_workspace(const Robot& robot) const = 0;
 
-  // One run from `seed` (checked: robot.dof() finite values). `workspace` was made by this
-  // backend for this robot; `objective` already carries RunOptions::lambda. Leaves the Θ to
+  // One run from `seed` (checked: robot.dof() finite values) toward a goal the backend takes
+  // (goal_problem is empty). `workspace` was made by this backend for this robot; `objective`
+  // already carries RunOptions::lambda. Leaves the Θ to
   // return in q (sized robot.dof()), records the trace through `monitor`, and says how it ended.
   virtual RunEnd run(const Objective& objective, const Eigen::VectorXd& seed,
                      const RunOptions& options, BackendWorkspace& workspace, SolveMonitor& monitor,
