@@ -146,12 +146,11 @@ Goal Goal::bounded(const Eigen::Matrix4d& pose, const Vector6d& bounds, ErrorFra
       out << component_field("bounds", k) << " must be >= 0 or inf (free), got " << bounds[k];
       throw InputError(out.str());
     }
-    goal.weights_[k] = bounds[k] == kFree ? 0.0 : 1.0;
   }
-  if (goal.weights_.isZero()) {
+  if ((bounds.array() == kFree).all()) {
     throw InputError("goal bounds leave every component free (inf): nothing to solve for");
   }
-  goal.bounds_ = bounds;
+  goal.components_ = bounds;
   goal.frame_ = frame;
   return goal;
 }
@@ -165,23 +164,44 @@ Goal Goal::weighted(const Eigen::Matrix4d& pose, const Vector6d& weights, ErrorF
       out << component_field("weights", k) << " must be a finite number >= 0, got " << weights[k];
       throw InputError(out.str());
     }
-    goal.bounds_[k] = weights[k] > 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
   }
   if (weights.isZero()) {
     throw InputError("goal weights are all 0: nothing to solve for");
   }
-  goal.weights_ = weights;
+  goal.components_ = weights;
   goal.frame_ = frame;
   return goal;
 }
 
+Vector6d Goal::bounds() const {
+  if (kind_ == GoalKind::kBounded) return components_;
+  Vector6d bounds = Vector6d::Zero();
+  if (kind_ == GoalKind::kWeighted) {
+    for (int k = 0; k < 6; ++k) {
+      if (components_[k] == 0.0) bounds[k] = std::numeric_limits<double>::infinity();
+    }
+  }
+  return bounds;
+}
+
+Vector6d Goal::weights() const {
+  if (kind_ == GoalKind::kWeighted) return components_;
+  Vector6d weights = Vector6d::Ones();
+  if (kind_ == GoalKind::kBounded) {
+    for (int k = 0; k < 6; ++k) {
+      if (components_[k] == std::numeric_limits<double>::infinity()) weights[k] = 0.0;
+    }
+  }
+  return weights;
+}
+
 bool Goal::constrains_position() const {
-  if (uses_log_error()) return (weights_.head<3>().array() > 0.0).any();
+  if (uses_log_error()) return (weights().head<3>().array() > 0.0).any();
   return kind_ != GoalKind::kOrientation;
 }
 
 bool Goal::constrains_rotation() const {
-  if (uses_log_error()) return (weights_.tail<3>().array() > 0.0).any();
+  if (uses_log_error()) return (weights().tail<3>().array() > 0.0).any();
   return kind_ != GoalKind::kPosition;
 }
 
@@ -219,9 +239,9 @@ PoseError Goal::error(const Eigen::Matrix4d& pose) const {
       return {(pose.topLeftCorner<3, 3>() * tool_axis_ - base_direction_).norm(), position};
     case GoalKind::kBounded:
     case GoalKind::kWeighted: {
+      // A free component has an infinite bound, so no excess.
       const Vector6d e = log_pose_error(pose, pose_, frame_);
-      const Vector6d excess =
-          (weights_.array() > 0.0).select((e.cwiseAbs() - bounds_).cwiseMax(0.0), Vector6d::Zero());
+      const Vector6d excess = (e.cwiseAbs() - bounds()).cwiseMax(0.0);
       return {rotation_error_of_angle(excess.tail<3>().maxCoeff()), excess.head<3>().maxCoeff()};
     }
   }

@@ -22,44 +22,54 @@ Eigen::Vector3d point_velocity(const Vector6d& s, const Eigen::Vector3d& p) {
   return s.head<3>().cross(p) + s.tail<3>();
 }
 
-// A bounded or weighted goal's residual at a pose and the maps from the space twist of a joint to
-// the derivative of e: ∂e_pos/∂θ_i = position_map Ṗ_i, ∂e_rot/∂θ_i = rotation_map ω'_i, with
-//   tool frame: position_map = R_eᵀ, rotation_map = J_r⁻¹(φ) Rᵀ (d(R_eᵀR) = R_eᵀR [Rᵀω']dθ);
-//   base frame: position_map = I,    rotation_map = J_l⁻¹(ψ)    (d(R R_eᵀ) = [ω'] R R_eᵀ dθ).
-struct LogErrorTerms {
-  Vector6d residual;  // ρ_k, position first
-  Vector6d slope;     // ∂ρ_k/∂e_k: √(w_k s_k) outside the bound, 0 inside it
-  Eigen::Matrix3d position_map, rotation_map;
+// A bounded or weighted goal's error e = log_pose_error at a pose (position first), its residual
+// ρ and the slope ∂ρ_k/∂e_k: √(w_k s_k) outside the bound, 0 inside it.
+struct LogResidual {
+  Vector6d error, residual, slope;
 };
 
-LogErrorTerms log_error_terms(const Goal& goal, const Vector6d& sqrt_scaled_weights,
-                              const Eigen::Matrix4d& pose) {
-  LogErrorTerms t;
-  const Vector6d e = log_pose_error(pose, goal.pose(), goal.error_frame());
+LogResidual log_residual_of(const Goal& goal, const Vector6d& bounds,
+                            const Vector6d& sqrt_scaled_weights, const Eigen::Matrix4d& pose) {
+  LogResidual t;
+  t.error = log_pose_error(pose, goal.pose(), goal.error_frame());
   for (int k = 0; k < 6; ++k) {
     // A bound of 0 has no kink (ρ_k = √(w_k s_k) e_k): its slope holds at e_k = 0 too.
-    const double outside = std::abs(e[k]) - goal.bounds()[k];
-    const bool active = outside > 0.0 || goal.bounds()[k] == 0.0;
+    const double e = t.error[k];
+    const double outside = std::abs(e) - bounds[k];
+    const bool active = outside > 0.0 || bounds[k] == 0.0;
     t.slope[k] = active ? sqrt_scaled_weights[k] : 0.0;
-    t.residual[k] = active ? std::copysign(t.slope[k] * outside, e[k]) : 0.0;
-  }
-  const Eigen::Matrix3d R_e = goal.rotation();
-  if (goal.error_frame() == ErrorFrame::kTool) {
-    t.position_map = R_e.transpose();
-    t.rotation_map =
-        so3_right_jacobian_inverse(e.tail<3>()) * pose.topLeftCorner<3, 3>().transpose();
-  } else {
-    t.position_map.setIdentity();
-    t.rotation_map = so3_right_jacobian_inverse(e.tail<3>()).transpose();
+    t.residual[k] = active ? std::copysign(t.slope[k] * outside, e) : 0.0;
   }
   return t;
 }
 
+// The maps from the space twist of a joint to the derivative of e: ∂e_pos/∂θ_i = position Ṗ_i,
+// ∂e_rot/∂θ_i = rotation ω'_i, with
+//   tool frame: position = R_eᵀ, rotation = J_r⁻¹(φ) Rᵀ (d(R_eᵀR) = R_eᵀR [Rᵀω']dθ);
+//   base frame: position = I,    rotation = J_l⁻¹(ψ)    (d(R R_eᵀ) = [ω'] R R_eᵀ dθ).
+struct LogErrorMaps {
+  Eigen::Matrix3d position, rotation;
+};
+
+LogErrorMaps log_error_maps(const Goal& goal, const Vector6d& error, const Eigen::Matrix4d& pose) {
+  LogErrorMaps m;
+  if (goal.error_frame() == ErrorFrame::kTool) {
+    m.position = goal.rotation().transpose();
+    m.rotation =
+        so3_right_jacobian_inverse(error.tail<3>()) * pose.topLeftCorner<3, 3>().transpose();
+  } else {
+    m.position.setIdentity();
+    m.rotation = so3_right_jacobian_inverse(error.tail<3>()).transpose();
+  }
+  return m;
+}
+
 // ∂ρ/∂θ_i of the joint with space screw s, the tool point at p (position first).
-Vector6d log_residual_column(const LogErrorTerms& t, const Vector6d& s, const Eigen::Vector3d& p) {
+Vector6d log_residual_column(const LogResidual& t, const LogErrorMaps& m, const Vector6d& s,
+                             const Eigen::Vector3d& p) {
   Vector6d column;
-  column.head<3>() = t.slope.head<3>().cwiseProduct(t.position_map * point_velocity(s, p));
-  column.tail<3>() = t.slope.tail<3>().cwiseProduct(t.rotation_map * s.head<3>());
+  column.head<3>() = t.slope.head<3>().cwiseProduct(m.position * point_velocity(s, p));
+  column.tail<3>() = t.slope.tail<3>().cwiseProduct(m.rotation * s.head<3>());
   return column;
 }
 
@@ -135,6 +145,7 @@ Objective::Objective(const Robot& robot, const Goal& goal, double lambda, int)
                                                              : lambda;
   Vector6d scales;
   scales << lambda, lambda, lambda, 1.0, 1.0, 1.0;
+  bounds_ = goal.bounds();
   sqrt_scaled_weights_ = goal.weights().cwiseProduct(scales).cwiseSqrt();
 }
 
@@ -150,7 +161,9 @@ double Objective::rotation_error_sq(const Workspace& ws) const {
           .squaredNorm();
     case GoalKind::kBounded:
     case GoalKind::kWeighted:
-      return log_error_terms(goal_, sqrt_scaled_weights_, ws.pose).residual.tail<3>().squaredNorm();
+      return log_residual_of(goal_, bounds_, sqrt_scaled_weights_, ws.pose)
+          .residual.tail<3>()
+          .squaredNorm();
   }
   return 0.0;
 }
@@ -159,7 +172,9 @@ double Objective::position_error_sq(const Workspace& ws) const {
   if (goal_.kind() == GoalKind::kOrientation) return 0.0;
   if (goal_.uses_log_error()) {
     // Σ w_k max(0, |e_k| − b_k)² over x, y, z: ρ_k² without the scale λ.
-    return log_error_terms(goal_, sqrt_scaled_weights_, ws.pose).residual.head<3>().squaredNorm() /
+    return log_residual_of(goal_, bounds_, sqrt_scaled_weights_, ws.pose)
+               .residual.head<3>()
+               .squaredNorm() /
            lambda_;
   }
   return (ws.pose.topRightCorner<3, 1>() - goal_.pose().topRightCorner<3, 1>()).squaredNorm();
@@ -167,7 +182,7 @@ double Objective::position_error_sq(const Workspace& ws) const {
 
 double Objective::value(const Workspace& ws) const {
   if (goal_.uses_log_error()) {
-    return log_error_terms(goal_, sqrt_scaled_weights_, ws.pose).residual.squaredNorm();
+    return log_residual_of(goal_, bounds_, sqrt_scaled_weights_, ws.pose).residual.squaredNorm();
   }
   return rotation_error_sq(ws) + position_weight_ * position_error_sq(ws);
 }
@@ -178,13 +193,14 @@ PoseError Objective::pose_error(const Workspace& ws) const { return goal_.error(
 // 4 a·vee(G) (pose: G = R R_eᵀ). This form stays accurate near the solution, where the trace form
 // of eqs. 34–35 cancels to rounding noise.
 // For a bounded or weighted goal ∂f/∂θ_i = 2 Σ_k ρ_k ∂ρ_k/∂θ_i = 2(a_rot·ω'_i + a_pos·Ṗ_i), with
-// a_rot = rotation_mapᵀ(slope ∘ ρ)_rot and a_pos = position_mapᵀ(slope ∘ ρ)_pos (LogErrorTerms).
+// a_rot = rotationᵀ(slope ∘ ρ)_rot and a_pos = positionᵀ(slope ∘ ρ)_pos (LogErrorMaps).
 void Objective::gradient(const Workspace& ws, Eigen::Ref<Eigen::VectorXd> g, int first) const {
   if (goal_.uses_log_error()) {
-    const LogErrorTerms t = log_error_terms(goal_, sqrt_scaled_weights_, ws.pose);
+    const LogResidual t = log_residual_of(goal_, bounds_, sqrt_scaled_weights_, ws.pose);
+    const LogErrorMaps m = log_error_maps(goal_, t.error, ws.pose);
     const Vector6d sloped = t.slope.cwiseProduct(t.residual);
-    const Eigen::Vector3d a_pos = t.position_map.transpose() * sloped.head<3>();
-    const Eigen::Vector3d a_rot = t.rotation_map.transpose() * sloped.tail<3>();
+    const Eigen::Vector3d a_pos = m.position.transpose() * sloped.head<3>();
+    const Eigen::Vector3d a_rot = m.rotation.transpose() * sloped.tail<3>();
     const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
     for (Eigen::Index k = 0; k < g.size(); ++k) {
       const Vector6d& s = screw_of(ws, first + static_cast<int>(k));
@@ -238,7 +254,7 @@ void Objective::hessian(const Workspace& ws, Eigen::Ref<Eigen::MatrixXd> H, int 
 void Objective::residual(const Workspace& ws, Vector12d& r) const {
   const Eigen::Matrix3d R = ws.pose.topLeftCorner<3, 3>();
   if (goal_.uses_log_error()) {
-    const LogErrorTerms t = log_error_terms(goal_, sqrt_scaled_weights_, ws.pose);
+    const LogResidual t = log_residual_of(goal_, bounds_, sqrt_scaled_weights_, ws.pose);
     r.head<3>() = t.residual.tail<3>();
     r.segment<6>(3).setZero();
     r.tail<3>() = t.residual.head<3>();
@@ -271,9 +287,10 @@ void Objective::residual_jacobian(const Workspace& ws, Eigen::Ref<ResidualJacobi
   const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
   const Eigen::Vector3d tool_axis = R * goal_.tool_axis();
   if (goal_.uses_log_error()) {
-    const LogErrorTerms t = log_error_terms(goal_, sqrt_scaled_weights_, ws.pose);
+    const LogResidual t = log_residual_of(goal_, bounds_, sqrt_scaled_weights_, ws.pose);
+    const LogErrorMaps m = log_error_maps(goal_, t.error, ws.pose);
     for (int i = 0; i < ws.dof(); ++i) {
-      const Vector6d column = log_residual_column(t, screw_of(ws, i), p);
+      const Vector6d column = log_residual_column(t, m, screw_of(ws, i), p);
       J.block<3, 1>(0, i) = column.tail<3>();
       J.block<6, 1>(3, i).setZero();
       J.block<3, 1>(9, i) = column.head<3>();
@@ -299,10 +316,11 @@ void Objective::residual_jacobian(const Workspace& ws, Eigen::Ref<ResidualJacobi
 
 void Objective::log_residual(const Workspace& ws, Vector6d& r,
                              Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J) const {
-  const LogErrorTerms t = log_error_terms(goal_, sqrt_scaled_weights_, ws.pose);
+  const LogResidual t = log_residual_of(goal_, bounds_, sqrt_scaled_weights_, ws.pose);
+  const LogErrorMaps m = log_error_maps(goal_, t.error, ws.pose);
   const Eigen::Vector3d p = ws.pose.topRightCorner<3, 1>();
   r = t.residual;
-  for (int i = 0; i < ws.dof(); ++i) J.col(i) = log_residual_column(t, screw_of(ws, i), p);
+  for (int i = 0; i < ws.dof(); ++i) J.col(i) = log_residual_column(t, m, screw_of(ws, i), p);
 }
 
 double Objective::value(const Eigen::Ref<const Eigen::VectorXd>& q, Workspace& ws) const {

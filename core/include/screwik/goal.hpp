@@ -92,9 +92,10 @@ class Goal {
   }
   // Of a bounded or weighted goal (for the other kinds: bounds 0, weights 1, the tool frame).
   // Both describe each goal: a bounded goal's weights are 1 where its bound is finite and 0 where
-  // it is +inf, a weighted goal's bounds 0 where its weight is > 0 and +inf where it is 0.
-  const Vector6d& bounds() const { return bounds_; }
-  const Vector6d& weights() const { return weights_; }
+  // it is +inf, a weighted goal's bounds 0 where its weight is > 0 and +inf where it is 0. The goal
+  // stores only the one it was given.
+  Vector6d bounds() const;
+  Vector6d weights() const;
   ErrorFrame error_frame() const { return frame_; }
 
   // The goal's own error measures of a tool at `pose` (the convergence test compares them with
@@ -119,8 +120,7 @@ class Goal {
   GoalKind kind_;
   Eigen::Matrix4d pose_;
   Eigen::Vector3d tool_axis_, base_direction_;
-  Vector6d bounds_ = Vector6d::Zero();
-  Vector6d weights_ = Vector6d::Ones();
+  Vector6d components_ = Vector6d::Zero();  // a bounded goal's bounds, a weighted goal's weights
   ErrorFrame frame_ = ErrorFrame::kTool;
 };
 

@@ -108,6 +108,7 @@ class Objective {
   double position_weight_;
   Eigen::Matrix3d rotation_selector_, rotation_target_;
   Eigen::Matrix3d rotation_coupling_;  // C = A Bᵀ
+  Vector6d bounds_;                    // of a bounded or weighted goal (Goal::bounds)
   Vector6d sqrt_scaled_weights_;       // √(w_k s_k) of a bounded or weighted goal
 };
 
