@@ -1,12 +1,9 @@
 #include "log_goal_flags.hpp"
 
-#include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <limits>
+#include <sstream>
 #include <vector>
 
+#include "number_list.hpp"
 #include "screwik/error.hpp"
 
 namespace screwik::cli {
@@ -16,35 +13,23 @@ constexpr const char* kBoundsForm = "\"bx by bz brx bry brz\"";
 constexpr const char* kWeightsForm = "\"wx wy wz wrx wry wrz\"";
 
 // Six entries separated by spaces or commas, each a finite number >= 0 or, with `allow_free`,
-// "inf".
+// inf.
 Vector6d parse_six(const std::string& text, const std::string& option, bool allow_free) {
-  std::vector<std::string> items;
-  for (std::size_t pos = 0; (pos = text.find_first_not_of(" \t\n,", pos)) != std::string::npos;) {
-    const std::size_t end = std::min(text.find_first_of(" \t\n,", pos), text.size());
-    items.push_back(text.substr(pos, end - pos));
-    pos = end;
-  }
-  if (items.size() != 6) {
+  const std::vector<double> values =
+      parse_number_list(text, option, allow_free ? Infinities::kAccepted : Infinities::kRejected);
+  if (values.size() != 6) {
     throw InputError(option + " takes 6 numbers " + (allow_free ? kBoundsForm : kWeightsForm) +
-                     ", got " + std::to_string(items.size()));
+                     ", got " + std::to_string(values.size()));
   }
-  Vector6d v;
-  for (int k = 0; k < 6; ++k) {
-    const std::string& item = items[static_cast<std::size_t>(k)];
-    if (allow_free && item == "inf") {
-      v[k] = std::numeric_limits<double>::infinity();
-      continue;
-    }
-    char* parsed_end = nullptr;
-    errno = 0;
-    v[k] = std::strtod(item.c_str(), &parsed_end);
-    if (parsed_end != item.c_str() + item.size() || errno == ERANGE || !std::isfinite(v[k]) ||
-        v[k] < 0.0) {
-      throw InputError(option + ": value " + std::to_string(k + 1) + " ('" + item +
-                       "') must be a finite number >= 0" + (allow_free ? " or inf (free)" : ""));
+  for (std::size_t k = 0; k < 6; ++k) {
+    if (!(values[k] >= 0.0)) {
+      std::ostringstream out;
+      out << option << ": value " << k + 1 << " (" << values[k] << ") must be >= 0"
+          << (allow_free ? " (inf: free)" : "");
+      throw InputError(out.str());
     }
   }
-  return v;
+  return Eigen::Map<const Vector6d>(values.data());
 }
 
 ErrorFrame frame_of(const std::string& text) {

@@ -9,7 +9,9 @@
 
 namespace screwik::cli {
 
-std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
+std::vector<double> parse_number_list(const std::string& text, const std::string& option,
+                                      Infinities infinities) {
+  const bool accept_infinity = infinities == Infinities::kAccepted;
   std::vector<double> values;
   std::size_t pos = 0;
   while (pos < text.size()) {
@@ -20,9 +22,10 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
     char* parsed_end = nullptr;
     errno = 0;
     const double value = std::strtod(item.c_str(), &parsed_end);
-    if (parsed_end != item.c_str() + item.size() || errno == ERANGE || !std::isfinite(value)) {
+    const bool number = std::isfinite(value) || (accept_infinity && std::isinf(value));
+    if (parsed_end != item.c_str() + item.size() || errno == ERANGE || !number) {
       throw InputError(option + ": value " + std::to_string(values.size() + 1) + " ('" + item +
-                       "') is not a finite number");
+                       "') is not a finite number" + (accept_infinity ? " or inf" : ""));
     }
     values.push_back(value);
     pos = end;

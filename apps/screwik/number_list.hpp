@@ -9,8 +9,13 @@
 
 namespace screwik::cli {
 
-// Throws InputError naming `option` and the entry that is not a finite number.
-std::vector<double> parse_number_list(const std::string& text, const std::string& option);
+// Whether parse_number_list takes infinities ("inf", "-inf", as strtod spells them).
+enum class Infinities { kRejected, kAccepted };
+
+// Throws InputError naming `option` and the entry that is not a finite number (nor an infinity,
+// when they are accepted).
+std::vector<double> parse_number_list(const std::string& text, const std::string& option,
+                                      Infinities infinities = Infinities::kRejected);
 
 // One value per joint (radians for revolute joints, model length units for prismatic ones).
 // Throws InputError saying how many joints the robot has when the count is wrong.
