@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "screwik/target_file.hpp"
@@ -37,18 +38,17 @@ std::string shape_text(const py::array& array) {
   return out.str();
 }
 
-namespace {
-
-void check_finite(const double* values, py::ssize_t count, const std::string& what) {
+void check_finite(const double* values, py::ssize_t count, const std::string& what,
+                  bool allow_positive_infinity) {
   for (py::ssize_t i = 0; i < count; ++i) {
-    if (!std::isfinite(values[i])) {
+    const bool free =
+        allow_positive_infinity && values[i] == std::numeric_limits<double>::infinity();
+    if (!std::isfinite(values[i]) && !free) {
       throw py::value_error(what + ": value " + std::to_string(i) + " is " +
                             (std::isnan(values[i]) ? "NaN" : "infinite"));
     }
   }
 }
-
-}  // namespace
 
 Eigen::VectorXd joint_vector(const Robot& robot, const py::handle& value, const std::string& what) {
   const DoubleArray array = as_double_array(value, what);

@@ -21,6 +21,11 @@ DoubleArray as_double_array(const py::handle& value, const std::string& what);
 // "(4, 4)": the shape of an array, for messages.
 std::string shape_text(const py::array& array);
 
+// ValueError naming `what` and the index of the first value that is NaN or infinite (+inf is
+// allowed with `allow_positive_infinity`).
+void check_finite(const double* values, py::ssize_t count, const std::string& what,
+                  bool allow_positive_infinity = false);
+
 // A joint vector of robot.dof() finite values (any 1-D sequence of numbers).
 Eigen::VectorXd joint_vector(const Robot& robot, const py::handle& value, const std::string& what);
 // A target pose: a 4×4 array, 7 values (x, y, z, qw, qx, qy, qz; the order of `screwik solve

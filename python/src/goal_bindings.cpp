@@ -3,8 +3,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cmath>
-#include <limits>
 #include <string>
 
 #include "bindings.hpp"
@@ -23,15 +21,8 @@ Eigen::VectorXd values(const py::handle& value, int count, const std::string& wh
     throw py::value_error(what + " needs " + std::to_string(count) + " values, got shape " +
                           shape_text(array));
   }
-  Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(array.data(), count);
-  for (int k = 0; k < count; ++k) {
-    const bool free = allow_inf && out[k] == std::numeric_limits<double>::infinity();
-    if (!std::isfinite(out[k]) && !free) {
-      throw py::value_error(what + ": value " + std::to_string(k) + " is " +
-                            (std::isnan(out[k]) ? "NaN" : "infinite"));
-    }
-  }
-  return out;
+  check_finite(array.data(), count, what, allow_inf);
+  return Eigen::Map<const Eigen::VectorXd>(array.data(), count);
 }
 
 Eigen::Vector3d vector3(const py::handle& value, const std::string& what) {
