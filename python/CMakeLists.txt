@@ -42,6 +42,13 @@ if(SCREWIK_BUILD_TESTS)
   if(TARGET screwik)  # the command, to compare FK with
     list(APPEND environment SCREWIK_CLI=$<TARGET_FILE:screwik>)
   endif()
+  # Sanitized code runs several times more slowly: the tests' hang guards (conftest.TIME_SCALE)
+  # and this one grow with it.
+  set(python_test_timeout 600)
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    list(APPEND environment SCREWIK_TEST_TIME_SCALE=10)
+    set(python_test_timeout 3000)
+  endif()
   set_tests_properties(python_tests PROPERTIES ENVIRONMENT "${environment}" LABELS python
-    TIMEOUT 600)
+    TIMEOUT ${python_test_timeout})
 endif()

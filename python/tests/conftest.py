@@ -72,9 +72,21 @@ def rng():
     return np.random.default_rng(15)
 
 
+# How much longer than usual a process may take: a sanitized build sets it (python/CMakeLists.txt),
+# since its code runs several times more slowly.
+TIME_SCALE = float(os.environ.get("SCREWIK_TEST_TIME_SCALE", "1"))
+
+
 @pytest.fixture
 def screwik_cli():
     path = os.environ.get("SCREWIK_CLI")
     if not path:
         pytest.skip("SCREWIK_CLI is not set (the screwik command was not built)")
     return path
+
+
+def native_environment():
+    """The environment for a native executable such as the screwik command: without the LD_PRELOAD
+    that gives /usr/bin/python3 a sanitizer runtime (an ASan executable links its own, and refuses
+    to start beside another)."""
+    return {key: value for key, value in os.environ.items() if key != "LD_PRELOAD"}

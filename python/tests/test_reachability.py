@@ -15,11 +15,12 @@ import numpy as np
 import pytest
 
 import screwik
+from conftest import TIME_SCALE
 from screwik import reachability
 
 VOXELS = 5
 ORIENTATIONS = 6
-WAIT_S = 120  # the most any process or cluster of a test is waited for
+WAIT_S = 120 * TIME_SCALE  # the most any process or cluster of a test is waited for
 
 
 def assert_maps_equal(a, b):

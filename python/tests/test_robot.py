@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import screwik
-from conftest import ROBOTS, URDFS, model_fk, random_configuration, skew
+from conftest import ROBOTS, URDFS, model_fk, native_environment, random_configuration, skew
 
 
 def test_builtin_robot_properties(ur5):
@@ -49,7 +49,8 @@ def test_fk_matches_the_screwik_command(screwik_cli, rng):
         q = random_configuration(robot, rng)
         out = subprocess.run([screwik_cli, "fk", "--robot", "wam7r", "--json", "--q",
                               " ".join(repr(float(v)) for v in q)],
-                             check=True, capture_output=True, text=True).stdout
+                             check=True, capture_output=True, text=True,
+                             env=native_environment()).stdout
         np.testing.assert_allclose(robot.fk(q), np.array(json.loads(out)["pose"]), rtol=0,
                                    atol=1e-9)
 

@@ -226,11 +226,13 @@ TEST_F(GoalCommand, FlagsThatDoNotGoWithTheGoalAreErrorsNamingThem) {
   EXPECT_NE(run.err.find("--goal"), std::string::npos) << run.err;
 }
 
+// The success counts are of restarts bounded by count, not by compare's 5 ms budget, which a slow
+// (sanitized) build or a loaded machine would make bind.
 TEST_F(GoalCommand, CompareTakesTheGoalOfRandomTargetsAndItsPeer) {
   if (!BackendRegistry::global().contains("kdl-lma")) GTEST_SKIP() << "kdl-lma not registered";
-  const ProcessResult run =
-      run_screwik({"compare", "--robot", "ur5", "--targets", "20", "--goal", "position",
-                   "--backends", "lm,kdl-lma", "--format", "json"});
+  const ProcessResult run = run_screwik({"compare", "--robot", "ur5", "--targets", "20", "--goal",
+                                         "position", "--backends", "lm,kdl-lma", "--time-budget-ms",
+                                         "1e300", "--max-restarts", "100", "--format", "json"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json doc = json::parse(run.out);
   EXPECT_EQ(doc.at("goal"), "position");
@@ -242,8 +244,9 @@ TEST_F(GoalCommand, CompareTakesTheGoalOfRandomTargetsAndItsPeer) {
   for (const auto& flags : std::vector<std::vector<std::string>>{
            {"--goal", "bounded", "--bounds", "0 0 0 0 0 inf", "--backends", "lm,nr"},
            {"--goal", "weighted", "--weights", "1 1 1 1 1 0", "--backends", "lm,kdl-lma"}}) {
-    std::vector<std::string> arguments = {"compare", "--robot",  "ur5", "--targets",
-                                          "20",      "--format", "json"};
+    std::vector<std::string> arguments = {"compare", "--robot",        "ur5",  "--targets",
+                                          "20",      "--format",       "json", "--time-budget-ms",
+                                          "1e300",   "--max-restarts", "100"};
     arguments.insert(arguments.end(), flags.begin(), flags.end());
     const ProcessResult log_goal = run_screwik(arguments);
     ASSERT_EQ(log_goal.exit_code, 0) << log_goal.err;
