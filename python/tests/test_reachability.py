@@ -172,9 +172,11 @@ def test_a_scheduler_and_two_worker_processes_give_the_same_map(serial_map, tmp_
 
 
 def test_a_killed_run_resumes_to_the_uninterrupted_map(ur5, tmp_path):
-    # One voxel per chunk and many restarts, so that the run is still going when it is killed.
+    # One voxel per chunk and many restarts, so that the run is still going when it is killed (a
+    # sanitized build is slow enough with fewer).
+    restarts = int(300 / TIME_SCALE)
     args = ["--robot", "ur5", "--voxels", str(VOXELS), "--orientations", "8", "--workers", "0",
-            "--chunk-voxels", "1", "--max-restarts", "300"]
+            "--chunk-voxels", "1", "--max-restarts", str(restarts)]
     out = tmp_path / "map.npz"
     chunks = tmp_path / "map.npz.chunks"
     process = subprocess.Popen([sys.executable, "-m", "screwik.reachability", *args, "--out",
