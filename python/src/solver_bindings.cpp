@@ -5,6 +5,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <stop_token>
 #include <string>
@@ -18,7 +19,9 @@
 #include "screwik/goal.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/pose_error.hpp"
+#include "screwik/posture.hpp"
 #include "screwik/registry.hpp"
+#include "screwik/selection.hpp"
 
 namespace screwik::python {
 
@@ -35,6 +38,8 @@ struct Result {
   double time_us = 0.0;
   std::string backend;
   int restart = 0, restarts = 0;
+  std::string selected_by;
+  int solutions_seen = 0, posture_steps = 0;
   std::string message;
 };
 
@@ -46,8 +51,22 @@ struct BatchResult {
   bool stopped = false;
 };
 
-// The SolverOptions fields a Python Solver takes as keywords (`lambda_`: `lambda` is a keyword).
-SolverOptions solver_options(const py::kwargs& kwargs, BackendSettings& settings) {
+// A name of `what` (a selection, a posture kind) parsed by `parse`, else ValueError listing them.
+template <class Parse>
+auto named(const py::handle& value, const std::string& key, Parse parse, const char* known) {
+  const auto parsed = py::isinstance<py::str>(value) ? parse(std::string(py::str(value)))
+                                                     : decltype(parse(std::string())){};
+  if (!parsed) {
+    throw py::value_error("Solver option " + key + " must be one of " + known + ", got " +
+                          std::string(py::repr(value)));
+  }
+  return *parsed;
+}
+
+// The SolverOptions fields a Python Solver for `robot` takes as keywords (`lambda_`: `lambda` is
+// a keyword).
+SolverOptions solver_options(const Robot& robot, const py::kwargs& kwargs,
+                             BackendSettings& settings) {
   SolverOptions options;
   const auto number = [](const py::handle& value, const std::string& key) {
     try {
@@ -95,6 +114,20 @@ SolverOptions solver_options(const py::kwargs& kwargs, BackendSettings& settings
       options.random_seed = value.cast<std::uint64_t>();
     } else if (key == "lambda_" || key == "lambda") {
       if (!unset) options.lambda = positive(number(value, key), key, false);
+    } else if (key == "select") {
+      options.select = named(
+          value, key, [](const std::string& name) { return parse_selection(name); },
+          "'first', 'closest', 'manipulability', 'condition'");
+    } else if (key == "posture") {
+      options.posture.kind = named(
+          value, key, [](const std::string& name) { return parse_posture_kind(name); },
+          "'none', 'preferred', 'manipulability'");
+    } else if (key == "preferred") {
+      if (!unset) options.posture.preferred = joint_vector(robot, value, key);
+    } else if (key == "posture_weights") {
+      if (!unset) options.posture.weights = joint_vector(robot, value, key);
+    } else if (key == "max_posture_steps") {
+      options.posture.max_steps = static_cast<int>(integer(value, key, 0));
     } else if (key == "settings") {
       if (unset) continue;
       if (!py::isinstance<py::dict>(value)) {
@@ -107,8 +140,12 @@ SolverOptions solver_options(const py::kwargs& kwargs, BackendSettings& settings
     } else {
       throw py::value_error("Solver has no option '" + key +
                             "' (known: tol_rot, tol_pos, max_iterations, time_budget_ms, "
-                            "max_restarts, random_seed, lambda_, settings)");
+                            "max_restarts, random_seed, lambda_, select, posture, preferred, "
+                            "posture_weights, max_posture_steps, settings)");
     }
+  }
+  if (const std::string problem = posture_problem(robot, options.posture); !problem.empty()) {
+    throw py::value_error("Solver option " + problem);
   }
   return options;
 }
@@ -119,7 +156,7 @@ class PySolver {
       : robot_(std::move(robot)), solver_(make_solver(chain, {})) {
     if (!robot_) throw py::value_error("Solver needs a robot, got None");
     BackendSettings settings;
-    options_ = solver_options(kwargs, settings);
+    options_ = solver_options(*robot_, kwargs, settings);
     if (!settings.empty()) solver_ = make_solver(chain, settings);
     idle_.push_back(solver_.make_workspace(*robot_));  // checks that every backend takes the robot
   }
@@ -137,24 +174,20 @@ class PySolver {
     out["max_restarts"] = options_.max_restarts;
     out["random_seed"] = options_.random_seed;
     out["lambda_"] = options_.lambda ? py::cast(*options_.lambda) : py::none();
+    out["select"] = to_string(options_.select);
+    out["posture"] = to_string(options_.posture.kind);
+    const auto vector_or_none = [](const Eigen::VectorXd& v) -> py::object {
+      return v.size() == 0 ? py::object(py::none()) : py::object(to_numpy(v));
+    };
+    out["preferred"] = vector_or_none(options_.posture.preferred);
+    out["posture_weights"] = vector_or_none(options_.posture.weights);
+    out["max_posture_steps"] = options_.posture.max_steps;
     return out;
   }
 
   Result solve(const py::handle& target, const py::handle& seed) {
-    // Goal::pose throws InputError (ValueError) for a bad rotation.
-    const Goal goal = py::isinstance<Goal>(target) ? target.cast<Goal>()
-                                                   : Goal::pose(target_pose(target, "target"));
-    const Eigen::VectorXd q0 =
-        seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
-    const Objective objective(*robot_, goal);
     SolveResult result;
-    {
-      py::gil_scoped_release release;
-      std::unique_ptr<Solver::Workspace> ws = take_workspace();
-      solver_.solve(objective, q0, options_, *ws, result);
-      give_back(std::move(ws));
-    }
-    if (result.status == SolveStatus::kInvalidInput) throw py::value_error(result.message);
+    search(target, seed, false, result);
     Result out;
     out.q = to_numpy(result.q);
     out.status = to_string(result.status);
@@ -167,7 +200,19 @@ class PySolver {
     out.backend = result.backend;
     out.restart = result.restart;
     out.restarts = result.restarts;
+    out.selected_by = to_string(result.selected_by);
+    out.solutions_seen = result.solutions_seen;
+    out.posture_steps = result.posture_steps;
     out.message = result.message;
+    return out;
+  }
+
+  py::list solve_all(const py::handle& target, const py::handle& seed) {
+    SolveResult result;
+    py::list out;
+    for (const Solution& solution : search(target, seed, true, result)) {
+      out.append(to_numpy(solution.q));
+    }
     return out;
   }
 
@@ -209,6 +254,33 @@ class PySolver {
   }
 
  private:
+  // Solver::solve (or, with `all`, solve_all) of a target as solve() takes it, without the GIL;
+  // with `all`, the distinct solutions found. Bad input is ValueError.
+  std::vector<Solution> search(const py::handle& target, const py::handle& seed, bool all,
+                               SolveResult& result) {
+    // Goal::pose throws InputError (ValueError) for a bad rotation.
+    const Goal goal = py::isinstance<Goal>(target) ? target.cast<Goal>()
+                                                   : Goal::pose(target_pose(target, "target"));
+    const Eigen::VectorXd q0 =
+        seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
+    const Objective objective(*robot_, goal);
+    std::vector<Solution> solutions;
+    {
+      py::gil_scoped_release release;
+      std::unique_ptr<Solver::Workspace> ws = take_workspace();
+      if (all) {
+        solver_.solve_all(objective, q0, options_, *ws, result);
+        const std::span<const Solution> found = ws->found_solutions();
+        solutions.assign(found.begin(), found.end());
+      } else {
+        solver_.solve(objective, q0, options_, *ws, result);
+      }
+      give_back(std::move(ws));
+    }
+    if (result.status == SolveStatus::kInvalidInput) throw py::value_error(result.message);
+    return solutions;
+  }
+
   std::unique_ptr<Solver::Workspace> take_workspace() {
     {
       const std::lock_guard lock(mutex_);
@@ -391,6 +463,19 @@ Options (keywords; the defaults are the C++ library's SolverOptions):
          option_line("lambda_=None",
                      "weight of the position error in f = RErr + lambda * PErr; None: the robot's "
                      "default (eq. 75)") +
+         option_line("select=\"first\"",
+                     "which converged solution: first (no search), closest (to the seed), "
+                     "manipulability or condition (the largest); all but first search the whole "
+                     "budget (None: 5 ms)") +
+         option_line("posture=\"none\"",
+                     "improves the converged q in the goal's null space: preferred (Liegeois' "
+                     "distance to a configuration) or manipulability") +
+         option_line("preferred=None",
+                     "posture='preferred': the configuration; None: the middle of the limits") +
+         option_line("posture_weights=None",
+                     "posture='preferred': per-joint weights >= 0; None: 1/range^2") +
+         option_line("max_posture_steps=" + text_of(defaults.posture.max_steps),
+                     "null-space steps tried at most") +
          option_line("settings=None",
                      "backend settings: {\"key\": value} for every backend of the chain, "
                      "{\"lm.key\": value} for one") +
@@ -419,6 +504,12 @@ void bind_solver(py::module_& m) {
       .def_readonly("backend", &Result::backend, "The backend that produced q.")
       .def_readonly("restart", &Result::restart, "The restart that produced q (0: from the seed).")
       .def_readonly("restarts", &Result::restarts, "How many restarts were made.")
+      .def_readonly("selected_by", &Result::selected_by,
+                    "The Solver's select option that chose q ('first', 'closest', ...).")
+      .def_readonly("solutions_seen", &Result::solutions_seen,
+                    "Distinct converged solutions met (select='first': 1 or 0).")
+      .def_readonly("posture_steps", &Result::posture_steps,
+                    "The posture steps kept after the goal was met (the posture option).")
       .def_readonly("message", &Result::message, "Why it did not converge, or ''.")
       .def("__repr__", [](const Result& r) {
         std::ostringstream out;
@@ -458,6 +549,13 @@ target: a 4x4 pose, 7 values (x, y, z, qw, qx, qy, qz: the order of `screwik sol
 norm 1. err_rot and err_pos are the goal's own measures (Goal.error).
 seed: dof joint values to start from; None: robot.nominal_configuration(). Releases the GIL.
 An unreachable target still returns its best q with its status; bad input is ValueError.)")
+      .def("solve_all", &PySolver::solve_all, py::arg("target"), py::arg("seed") = py::none(),
+           R"(solve_all(target, seed=None) -> list of arrays
+
+Every distinct converged solution found (the IK branches, told apart to 1e-3 rad) by restarts
+that go on after a solution converges, until max_restarts or the time budget (None: 5 ms, TRAC-IK's
+timeout; float('inf') leaves max_restarts alone, and the list reproducible). target and seed are
+as solve() takes them; an unreachable target gives an empty list. Releases the GIL.)")
       .def("solve_batch", &PySolver::solve_batch, py::arg("targets"), py::arg("seeds") = py::none(),
            py::arg("threads") = py::none(), py::arg("progress") = py::none(),
            R"(solve_batch(targets, seeds=None, threads=None, progress=None) -> BatchResult

@@ -51,9 +51,11 @@ def test_solver_defaults_are_the_libraries_and_the_docstring_lists_them(ur5):
     assert solver.name == "lm"
     assert solver.options == {"tol_rot": 1e-9, "tol_pos": None, "max_iterations": 100,
                               "time_budget_ms": None, "max_restarts": 100, "random_seed": 1,
-                              "lambda_": None}
+                              "lambda_": None, "select": "first", "posture": "none",
+                              "preferred": None, "posture_weights": None, "max_posture_steps": 30}
     for text in ["tol_rot=1e-09", "max_iterations=100", "max_restarts=100", "random_seed=1",
-                 "time_budget_ms=None", "lambda_=None", "settings=None"]:
+                 "time_budget_ms=None", "lambda_=None", 'select="first"', 'posture="none"',
+                 "max_posture_steps=30", "settings=None"]:
         assert text in screwik.Solver.__doc__, text
 
 
