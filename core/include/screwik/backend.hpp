@@ -91,9 +91,9 @@ class Backend {
 
   // Solves from `seed`. Never throws on bad input: a seed of the wrong size or with NaN, an
   // invalid λ or tolerance, a goal the backend cannot solve (goal_problem), or a workspace made
-  // for another robot or backend comes back as
-  // SolveStatus::kInvalidInput with a message. A returned q is always within the limits, with
-  // continuous joints in (−π, π]; `converged` means screwik's FK of q meets the tolerances.
+  // for another robot or backend comes back as SolveStatus::kInvalidInput with a message. A
+  // returned q is always within the limits, with continuous joints in (−π, π]; `converged` means
+  // screwik's FK of q meets the tolerances.
   void solve(const Objective& objective, const Eigen::VectorXd& seed, const RunOptions& options,
              BackendWorkspace& workspace, SolveResult& result) const;
   // Convenience: makes a workspace for this one solve.
@@ -108,8 +108,8 @@ class Backend {
 
   // One run from `seed` (checked: robot.dof() finite values) toward a goal the backend takes
   // (goal_problem is empty). `workspace` was made by this backend for this robot; `objective`
-  // already carries RunOptions::lambda. Leaves the Θ to
-  // return in q (sized robot.dof()), records the trace through `monitor`, and says how it ended.
+  // already carries RunOptions::lambda. Leaves the Θ to return in q (sized robot.dof()), records
+  // the trace through `monitor`, and says how it ended.
   virtual RunEnd run(const Objective& objective, const Eigen::VectorXd& seed,
                      const RunOptions& options, BackendWorkspace& workspace, SolveMonitor& monitor,
                      Eigen::VectorXd& q) const = 0;
