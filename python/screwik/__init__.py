@@ -19,6 +19,7 @@ option) are ValueError with the library's message.
 
 Robots: load_robot, robot_from_urdf_text, robot_from_model_text, builtin_robots, Robot.
 Solving: Solver, SolveResult, BatchResult, backends, default_chain.
+Tracking a timed path with warm starts: Solver.solve_trajectory, Trajectory.
 Goals beside the full pose (a position, an orientation, an axis, a tolerance box, weights): Goal,
 given to Solver.solve or, as a list, to Solver.solve_batch.
 Reachability maps on Dask: python3 -m screwik.reachability (the screwik.reachability module).
@@ -30,6 +31,7 @@ from ._screwik import (
     Robot,
     SolveResult,
     Solver,
+    Trajectory,
     backends,
     builtin_robots,
     default_chain,
@@ -45,6 +47,7 @@ __all__ = [
     "Robot",
     "SolveResult",
     "Solver",
+    "Trajectory",
     "backends",
     "builtin_robots",
     "default_chain",

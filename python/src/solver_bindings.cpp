@@ -22,6 +22,7 @@
 #include "screwik/posture.hpp"
 #include "screwik/registry.hpp"
 #include "screwik/selection.hpp"
+#include "screwik/trajectory.hpp"
 
 namespace screwik::python {
 
@@ -49,6 +50,16 @@ struct BatchResult {
   py::array_t<int> iterations, restart;
   py::list status, message;
   bool stopped = false;
+};
+
+struct TrajectoryResult {
+  py::array_t<double> t, q, velocity, acceleration, achieved_position, err_rot, err_pos, solve_us;
+  py::array_t<bool> converged, jump, branch_change;
+  py::array_t<int> iterations;
+  py::list status, phase;
+  int converged_count = 0, jumps = 0;
+  std::vector<int> branch_changes;
+  double mean_solve_us = 0.0, median_solve_us = 0.0;
 };
 
 // A name of `what` (a selection, a posture kind) parsed by `parse`, else ValueError listing them.
@@ -187,7 +198,10 @@ class PySolver {
 
   Result solve(const py::handle& target, const py::handle& seed) {
     SolveResult result;
-    search(target, seed, false, result);
+    run_solver(target, seed, result,
+               [&](const Objective& objective, const Eigen::VectorXd& q0, Solver::Workspace& ws) {
+                 solver_.solve(objective, q0, options_, ws, result);
+               });
     Result out;
     out.q = to_numpy(result.q);
     out.status = to_string(result.status);
@@ -209,10 +223,15 @@ class PySolver {
 
   py::list solve_all(const py::handle& target, const py::handle& seed) {
     SolveResult result;
+    std::vector<Solution> solutions;
+    run_solver(target, seed, result,
+               [&](const Objective& objective, const Eigen::VectorXd& q0, Solver::Workspace& ws) {
+                 solver_.solve_all(objective, q0, options_, ws, result);
+                 const std::span<const Solution> found = ws.found_solutions();
+                 solutions.assign(found.begin(), found.end());
+               });
     py::list out;
-    for (const Solution& solution : search(target, seed, true, result)) {
-      out.append(to_numpy(solution.q));
-    }
+    for (const Solution& solution : solutions) out.append(to_numpy(solution.q));
     return out;
   }
 
@@ -253,32 +272,55 @@ class PySolver {
     return batch_result(results, summary);
   }
 
+  TrajectoryResult solve_trajectory(const py::handle& times, const py::handle& poses,
+                                    const py::handle& seed, double jump_rad, int near_restarts,
+                                    double near_radius_rad) const {
+    const std::vector<Target> targets = pose_targets(poses, "poses");
+    const DoubleArray t = as_double_array(times, "times");
+    if (t.ndim() != 1 || static_cast<std::size_t>(t.shape(0)) != targets.size()) {
+      throw py::value_error("times must be a 1-D array of one time per pose (" +
+                            std::to_string(targets.size()) + "); got shape " + shape_text(t));
+    }
+    std::vector<TimedPose> path(targets.size());
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const double time = t.at(static_cast<py::ssize_t>(i));
+      if (!std::isfinite(time)) {
+        throw py::value_error("times[" + std::to_string(i) + "] is NaN or infinity");
+      }
+      path[i] = {time, targets[i].pose};
+    }
+    const Eigen::VectorXd q0 =
+        seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
+    const TrackingOptions tracking{jump_rad, near_restarts, near_radius_rad};
+    Trajectory trajectory;
+    {
+      py::gil_scoped_release release;
+      // InputError (a path of one pose, times that do not increase, bad tracking options) is
+      // ValueError once the GIL is back.
+      trajectory = screwik::solve_trajectory(*robot_, path, solver_, options_, q0, tracking);
+    }
+    return trajectory_result(trajectory);
+  }
+
  private:
-  // Solver::solve (or, with `all`, solve_all) of a target as solve() takes it, without the GIL;
-  // with `all`, the distinct solutions found. Bad input is ValueError.
-  std::vector<Solution> search(const py::handle& target, const py::handle& seed, bool all,
-                               SolveResult& result) {
+  // Runs `run(objective, q0, ws)`, which fills `result`, without the GIL for a target and seed as
+  // solve() takes them, on a workspace of the pool. Bad input, and a result of invalid_input, are
+  // ValueError.
+  template <class Run>
+  void run_solver(const py::handle& target, const py::handle& seed, SolveResult& result, Run run) {
     // Goal::pose throws InputError (ValueError) for a bad rotation.
     const Goal goal = py::isinstance<Goal>(target) ? target.cast<Goal>()
                                                    : Goal::pose(target_pose(target, "target"));
     const Eigen::VectorXd q0 =
         seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
     const Objective objective(*robot_, goal);
-    std::vector<Solution> solutions;
     {
       py::gil_scoped_release release;
       std::unique_ptr<Solver::Workspace> ws = take_workspace();
-      if (all) {
-        solver_.solve_all(objective, q0, options_, *ws, result);
-        const std::span<const Solution> found = ws->found_solutions();
-        solutions.assign(found.begin(), found.end());
-      } else {
-        solver_.solve(objective, q0, options_, *ws, result);
-      }
+      run(objective, q0, *ws);
       give_back(std::move(ws));
     }
     if (result.status == SolveStatus::kInvalidInput) throw py::value_error(result.message);
-    return solutions;
   }
 
   std::unique_ptr<Solver::Workspace> take_workspace() {
@@ -327,33 +369,39 @@ class PySolver {
       }
       return out;
     }
-    const DoubleArray array = as_double_array(targets, "targets");
+    return pose_targets(targets, "targets");
+  }
+
+  // (N, 4, 4) poses or (N, 7) positions with quaternions, each checked (a rotation in SO(3)); the
+  // errors name `what`[i].
+  std::vector<Target> pose_targets(const py::handle& poses, const std::string& what) const {
+    const DoubleArray array = as_double_array(poses, what);
     const bool matrices = array.ndim() == 3 && array.shape(1) == 4 && array.shape(2) == 4;
     const bool position_quaternions = array.ndim() == 2 && array.shape(1) == 7;
     if (!matrices && !position_quaternions) {
-      throw py::value_error(
-          "targets must be an (N, 4, 4) array of poses or an (N, 7) array of x, y, z, qw, qx, qy, "
-          "qz; got shape " +
-          shape_text(array));
+      throw py::value_error(what +
+                            " must be an (N, 4, 4) array of poses or an (N, 7) array of x, y, z, "
+                            "qw, qx, qy, qz; got shape " +
+                            shape_text(array));
     }
     const py::ssize_t count = array.shape(0);
     std::vector<Target> out(static_cast<std::size_t>(count));
     for (py::ssize_t i = 0; i < count; ++i) {
-      const std::string what = "targets[" + std::to_string(i) + "]";
+      const std::string entry = what + "[" + std::to_string(i) + "]";
       Target& target = out[static_cast<std::size_t>(i)];
       if (matrices) {
         const double* data = array.data() + 16 * i;
         for (int k = 0; k < 16; ++k) {
-          if (!std::isfinite(data[k])) throw py::value_error(what + " contains NaN or infinity");
+          if (!std::isfinite(data[k])) throw py::value_error(entry + " contains NaN or infinity");
         }
         target.pose = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(data);
       } else {
-        target.pose = pose_from_position_quaternion(array.data() + 7 * i, what);
+        target.pose = pose_from_position_quaternion(array.data() + 7 * i, entry);
       }
       try {
         const Objective check(*robot_, target.pose);
       } catch (const InputError& error) {
-        throw py::value_error(what + ": " + error.what());
+        throw py::value_error(entry + ": " + error.what());
       }
     }
     return out;
@@ -387,6 +435,50 @@ class PySolver {
       const py::object row = array[py::int_(i)];
       targets[i].seed = joint_vector(*robot_, row, "seeds[" + std::to_string(i) + "]");
     }
+  }
+
+  TrajectoryResult trajectory_result(const Trajectory& trajectory) const {
+    const auto count = static_cast<py::ssize_t>(trajectory.points.size());
+    const py::ssize_t dof = robot_->dof();
+    TrajectoryResult out;
+    out.t = py::array_t<double>(count);
+    out.q = py::array_t<double>({count, dof});
+    out.velocity = py::array_t<double>({count, dof});
+    out.acceleration = py::array_t<double>({count, dof});
+    out.achieved_position = py::array_t<double>({count, py::ssize_t{3}});
+    out.err_rot = py::array_t<double>(count);
+    out.err_pos = py::array_t<double>(count);
+    out.solve_us = py::array_t<double>(count);
+    out.converged = py::array_t<bool>(count);
+    out.jump = py::array_t<bool>(count);
+    out.branch_change = py::array_t<bool>(count);
+    out.iterations = py::array_t<int>(count);
+    const auto copy_row = [](const Eigen::VectorXd& row, py::array_t<double>& to, py::ssize_t i) {
+      std::copy(row.data(), row.data() + row.size(), to.mutable_data() + i * row.size());
+    };
+    for (py::ssize_t i = 0; i < count; ++i) {
+      const TrajectoryPoint& point = trajectory.points[static_cast<std::size_t>(i)];
+      out.t.mutable_at(i) = point.target.t;
+      copy_row(point.q, out.q, i);
+      copy_row(point.velocity, out.velocity, i);
+      copy_row(point.acceleration, out.acceleration, i);
+      copy_row(point.achieved_position, out.achieved_position, i);
+      out.err_rot.mutable_at(i) = point.err_rot;
+      out.err_pos.mutable_at(i) = point.err_pos;
+      out.solve_us.mutable_at(i) = point.solve_us;
+      out.converged.mutable_at(i) = point.status == SolveStatus::kConverged;
+      out.jump.mutable_at(i) = point.jump;
+      out.branch_change.mutable_at(i) = point.branch_change;
+      out.iterations.mutable_at(i) = point.iterations;
+      out.status.append(to_string(point.status));
+      out.phase.append(to_string(point.phase));
+    }
+    out.converged_count = trajectory.converged;
+    out.jumps = trajectory.jumps;
+    out.branch_changes = trajectory.branch_changes;
+    out.mean_solve_us = trajectory.mean_solve_us;
+    out.median_solve_us = trajectory.median_solve_us;
+    return out;
   }
 
   BatchResult batch_result(const std::vector<SolveResult>& results,
@@ -535,6 +627,53 @@ void bind_solver(py::module_& m) {
                     "unsolved ones have status 'invalid_input', NaN q).")
       .def("__len__", [](const BatchResult& r) { return r.status.size(); });
 
+  py::class_<TrajectoryResult>(
+      m, "Trajectory",
+      "What Solver.solve_trajectory returns: one row per pose of the path, in order.")
+      .def_readonly("t", &TrajectoryResult::t, "(N,) array of the poses' times, s.")
+      .def_readonly("q", &TrajectoryResult::q,
+                    "(N, dof) array of the joint values, continuous along the path (a joint that "
+                    "spans a full turn is moved by whole turns, so it may leave (-pi, pi]).")
+      .def_readonly("velocity", &TrajectoryResult::velocity,
+                    "(N, dof) joint velocities: central differences, one-sided at the ends.")
+      .def_readonly("acceleration", &TrajectoryResult::acceleration,
+                    "(N, dof) joint accelerations: second differences on the path's times (the "
+                    "ends repeat their neighbour's).")
+      .def_readonly("achieved_position", &TrajectoryResult::achieved_position,
+                    "(N, 3) array of the tool positions FK(q), to draw beside the desired path.")
+      .def_readonly("err_rot", &TrajectoryResult::err_rot, "(N,) array of Err_R.")
+      .def_readonly("err_pos", &TrajectoryResult::err_pos, "(N,) array of Err_P.")
+      .def_readonly("solve_us", &TrajectoryResult::solve_us,
+                    "(N,) array of each point's solve time, microseconds.")
+      .def_readonly("iterations", &TrajectoryResult::iterations,
+                    "(N,) array of each point's iterations.")
+      .def_readonly("converged", &TrajectoryResult::converged, "(N,) bool array.")
+      .def_readonly("status", &TrajectoryResult::status, "N status strings.")
+      .def_readonly("phase", &TrajectoryResult::phase,
+                    "N strings, how each q was found: 'warm_start' (from the previous solution), "
+                    "'near_restart' (a seed near it) or 'random_restart'.")
+      .def_readonly("jump", &TrajectoryResult::jump,
+                    "(N,) bool array: a joint moved more than jump_rad since the previous point.")
+      .def_readonly("branch_change", &TrajectoryResult::branch_change,
+                    "(N,) bool array: the point converged more than jump_rad from the last "
+                    "converged point (another IK branch).")
+      .def_readonly("converged_count", &TrajectoryResult::converged_count,
+                    "How many points converged.")
+      .def_readonly("jumps", &TrajectoryResult::jumps, "How many points jumped.")
+      .def_readonly("branch_changes", &TrajectoryResult::branch_changes,
+                    "The indices of the points with branch_change.")
+      .def_readonly("mean_solve_us", &TrajectoryResult::mean_solve_us,
+                    "The mean solve time of a point, microseconds.")
+      .def_readonly("median_solve_us", &TrajectoryResult::median_solve_us,
+                    "The median solve time of a point, microseconds.")
+      .def("__len__", [](const TrajectoryResult& r) { return r.status.size(); })
+      .def("__repr__", [](const TrajectoryResult& r) {
+        std::ostringstream out;
+        out << "<screwik.Trajectory " << r.status.size() << " points, " << r.converged_count
+            << " converged, " << r.jumps << " jumps, median " << r.median_solve_us << " us>";
+        return out.str();
+      });
+
   py::class_<PySolver>(m, "Solver", solver_doc().c_str())
       .def(py::init<RobotPtr, const std::string&, const py::kwargs&>(), py::arg("robot"),
            py::arg("chain") = default_solver_chain())
@@ -569,7 +708,21 @@ would solve it, so without a time budget the results are identical for any threa
 progress: called as progress(done, total) after each target (from a solving thread, with the
 GIL); returning False stops the batch, an exception stops it and is raised here.
 Every target and seed is checked before solving (ValueError naming targets[i] or seeds[i]); the
-GIL is released while solving.)");
+GIL is released while solving.)")
+      .def(
+          "solve_trajectory", &PySolver::solve_trajectory, py::arg("times"), py::arg("poses"),
+          py::arg("seed") = py::none(), py::arg("jump_rad") = TrackingOptions{}.jump_rad,
+          py::arg("near_restarts") = TrackingOptions{}.near_restarts,
+          py::arg("near_radius_rad") = TrackingOptions{}.near_radius_rad,
+          R"(solve_trajectory(times, poses, seed=None, jump_rad=0.5, near_restarts=20, near_radius_rad=0.3) -> Trajectory
+
+Tracks a timed path: poses (an (N, 4, 4) or (N, 7) array, as solve_batch takes them) reached at
+times (N increasing values, s), N >= 2. The first pose is solved from seed (None:
+robot.nominal_configuration()), each next one from the last converged solution. When that warm
+start fails, up to near_restarts seeds within near_radius_rad (prismatic joints: scaled by the
+robot's length) of the previous solution are tried, then the Solver's random restarts with the
+closest solution kept. A step is a jump when a revolute joint moves more than jump_rad. The
+Solver's select option does not apply. Releases the GIL; bad input is ValueError.)");
 
   m.def(
       "backends",
