@@ -17,6 +17,7 @@
 #include "screwik/backends.hpp"
 #include "screwik/comparison.hpp"
 #include "screwik/error.hpp"
+#include "screwik/goal.hpp"
 #include "screwik/random_targets.hpp"
 #include "screwik/registry.hpp"
 #include "screwik/target_file.hpp"
@@ -211,7 +212,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                    "the goal of the random targets, from FK(q): pose, position, orientation, "
                    "axis (position and the --axis tool axis along its direction at q), bounded "
                    "(--bounds) or weighted (--weights)")
-      ->check(CLI::IsMember({"pose", "position", "orientation", "axis", "bounded", "weighted"}))
+      ->check(CLI::IsMember(goal_kind_names()))
       ->capture_default_str();
   command->add_option("--axis", options->axis,
                       "with --goal axis: the tool-frame unit axis \"ax ay az\" (default 0 0 1)");

@@ -54,7 +54,7 @@ void LogGoalFlags::add_to(CLI::App& command) {
   command
       .add_option("--bounds-frame", bounds_frame,
                   "the frame of --bounds: tool (TRAC-IK's, the default) or base")
-      ->check(CLI::IsMember({"tool", "base"}));
+      ->check(CLI::IsMember(error_frame_names()));
   command.add_option("--weights", weights,
                      "weighted goal: the weights " + std::string(kWeightsForm) +
                          " (>= 0, unitless: 1 1 1 1 1 1 weighs as the pose objective) on the "
@@ -62,7 +62,7 @@ void LogGoalFlags::add_to(CLI::App& command) {
   command
       .add_option("--weights-frame", weights_frame,
                   "the frame of --weights: tool (the default) or base")
-      ->check(CLI::IsMember({"tool", "base"}));
+      ->check(CLI::IsMember(error_frame_names()));
 }
 
 std::optional<GoalKind> LogGoalFlags::kind() const {

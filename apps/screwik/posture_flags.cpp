@@ -11,7 +11,7 @@ void PostureFlags::add_to(CLI::App& command) {
                   "secondary objective once the goal is met, in the goal's null space: "
                   "preferred (weighted distance to --preferred, Liegeois' 1/range^2 weights by "
                   "default) or manipulability (increased)")
-      ->check(CLI::IsMember({"none", "preferred", "manipulability"}))
+      ->check(CLI::IsMember(posture_kind_names()))
       ->capture_default_str();
   command.add_option("--preferred", preferred,
                      "--posture preferred: the configuration \"q1 ... qn\" (default: mid-limits)");

@@ -339,7 +339,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
                    "quaternion; its position ignored), axis (--position, --axis, --direction), "
                    "bounded (--pose, --bounds) or weighted (--pose, --weights); default: the one "
                    "the flags make")
-      ->check(CLI::IsMember({"pose", "position", "orientation", "axis", "bounded", "weighted"}));
+      ->check(CLI::IsMember(goal_kind_names()));
   command->add_option("--position", options->position,
                       "a position goal \"x y z\" (model units), or the position of an axis goal");
   command->add_option("--axis", options->axis,

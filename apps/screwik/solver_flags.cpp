@@ -7,6 +7,7 @@
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
 #include "screwik/pose_error.hpp"
+#include "screwik/selection.hpp"
 
 namespace screwik::cli {
 namespace {
@@ -81,7 +82,7 @@ void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help)
                   "ones found within the budget (without --time-budget-ms: " +
                       default_budget.str() +
                       " ms) or the restarts: closest (to the seed), manipulability, condition")
-      ->check(CLI::IsMember({"first", "closest", "manipulability", "condition"}))
+      ->check(CLI::IsMember(selection_names()))
       ->capture_default_str();
 }
 

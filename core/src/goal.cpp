@@ -22,6 +22,13 @@ void check_unit(const Eigen::Vector3d& v, const char* field) {
   }
 }
 
+constexpr GoalKind kGoalKinds[] = {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation,
+                                   GoalKind::kAxis, GoalKind::kBounded,  GoalKind::kWeighted};
+constexpr ErrorFrame kErrorFrames[] = {ErrorFrame::kTool, ErrorFrame::kBase};
+
+// The bound of a free component of a bounded goal.
+constexpr double kFree = std::numeric_limits<double>::infinity();
+
 const char* const kComponentNames[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
 std::string component_field(const char* field, int k) {
@@ -33,9 +40,16 @@ std::string component_field(const char* field, int k) {
 const char* to_string(ErrorFrame frame) { return frame == ErrorFrame::kBase ? "base" : "tool"; }
 
 std::optional<ErrorFrame> parse_error_frame(std::string_view name) {
-  if (name == "tool") return ErrorFrame::kTool;
-  if (name == "base") return ErrorFrame::kBase;
+  for (const ErrorFrame frame : kErrorFrames) {
+    if (name == to_string(frame)) return frame;
+  }
   return std::nullopt;
+}
+
+std::vector<std::string> error_frame_names() {
+  std::vector<std::string> names;
+  for (const ErrorFrame frame : kErrorFrames) names.emplace_back(to_string(frame));
+  return names;
 }
 
 Vector6d log_pose_error(const Eigen::Matrix4d& pose, const Eigen::Matrix4d& goal,
@@ -98,11 +112,16 @@ const char* to_string(GoalKind kind) {
 }
 
 std::optional<GoalKind> parse_goal_kind(std::string_view name) {
-  for (GoalKind kind : {GoalKind::kPose, GoalKind::kPosition, GoalKind::kOrientation,
-                        GoalKind::kAxis, GoalKind::kBounded, GoalKind::kWeighted}) {
+  for (const GoalKind kind : kGoalKinds) {
     if (name == to_string(kind)) return kind;
   }
   return std::nullopt;
+}
+
+std::vector<std::string> goal_kind_names() {
+  std::vector<std::string> names;
+  for (const GoalKind kind : kGoalKinds) names.emplace_back(to_string(kind));
+  return names;
 }
 
 Goal Goal::pose(const Eigen::Matrix4d& pose) {
@@ -138,7 +157,6 @@ Goal Goal::axis(const Eigen::Vector3d& position, const Eigen::Vector3d& tool_axi
 
 Goal Goal::bounded(const Eigen::Matrix4d& pose, const Vector6d& bounds, ErrorFrame frame) {
   check_target_pose(pose);
-  constexpr double kFree = std::numeric_limits<double>::infinity();
   Goal goal(GoalKind::kBounded, pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   for (int k = 0; k < 6; ++k) {
     if (!(bounds[k] >= 0.0)) {
@@ -175,24 +193,14 @@ Goal Goal::weighted(const Eigen::Matrix4d& pose, const Vector6d& weights, ErrorF
 
 Vector6d Goal::bounds() const {
   if (kind_ == GoalKind::kBounded) return components_;
-  Vector6d bounds = Vector6d::Zero();
-  if (kind_ == GoalKind::kWeighted) {
-    for (int k = 0; k < 6; ++k) {
-      if (components_[k] == 0.0) bounds[k] = std::numeric_limits<double>::infinity();
-    }
-  }
-  return bounds;
+  if (kind_ != GoalKind::kWeighted) return Vector6d::Zero();
+  return (components_.array() == 0.0).select(kFree, Vector6d::Zero());
 }
 
 Vector6d Goal::weights() const {
   if (kind_ == GoalKind::kWeighted) return components_;
-  Vector6d weights = Vector6d::Ones();
-  if (kind_ == GoalKind::kBounded) {
-    for (int k = 0; k < 6; ++k) {
-      if (components_[k] == std::numeric_limits<double>::infinity()) weights[k] = 0.0;
-    }
-  }
-  return weights;
+  if (kind_ != GoalKind::kBounded) return Vector6d::Ones();
+  return (components_.array() == kFree).select(0.0, Vector6d::Ones());
 }
 
 bool Goal::constrains_position() const {

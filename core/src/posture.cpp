@@ -35,6 +35,12 @@ std::optional<PostureKind> parse_posture_kind(std::string_view name) {
   return std::nullopt;
 }
 
+std::vector<std::string> posture_kind_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kNames) names.emplace_back(entry.name);
+  return names;
+}
+
 std::string posture_problem(const Robot& robot, const PostureOptions& options) {
   const auto check = [&](const Eigen::VectorXd& v, const char* field, bool weights) -> std::string {
     if (v.size() == 0) return "";

@@ -33,6 +33,12 @@ std::optional<Selection> parse_selection(std::string_view name) {
   return std::nullopt;
 }
 
+std::vector<std::string> selection_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : kNames) names.emplace_back(entry.name);
+  return names;
+}
+
 JacobianMeasures jacobian_measures(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q,
                                    Workspace& ws) {
   const Eigen::Matrix4d& pose = forward_kinematics(robot, q, ws);

@@ -62,12 +62,15 @@ struct TrajectoryResult {
   double mean_solve_us = 0.0, median_solve_us = 0.0;
 };
 
-// A name of `what` (a selection, a posture kind) parsed by `parse`, else ValueError listing them.
+// A name parsed by `parse`, else ValueError listing the valid `names`.
 template <class Parse>
-auto named(const py::handle& value, const std::string& key, Parse parse, const char* known) {
+auto named(const py::handle& value, const std::string& key, Parse parse,
+           const std::vector<std::string>& names) {
   const auto parsed = py::isinstance<py::str>(value) ? parse(std::string(py::str(value)))
                                                      : decltype(parse(std::string())){};
   if (!parsed) {
+    std::string known;
+    for (const std::string& name : names) known += (known.empty() ? "'" : ", '") + name + "'";
     throw py::value_error("Solver option " + key + " must be one of " + known + ", got " +
                           std::string(py::repr(value)));
   }
@@ -128,11 +131,11 @@ SolverOptions solver_options(const Robot& robot, const py::kwargs& kwargs,
     } else if (key == "select") {
       options.select = named(
           value, key, [](const std::string& name) { return parse_selection(name); },
-          "'first', 'closest', 'manipulability', 'condition'");
+          selection_names());
     } else if (key == "posture") {
       options.posture.kind = named(
           value, key, [](const std::string& name) { return parse_posture_kind(name); },
-          "'none', 'preferred', 'manipulability'");
+          posture_kind_names());
     } else if (key == "preferred") {
       if (!unset) options.posture.preferred = joint_vector(robot, value, key);
     } else if (key == "posture_weights") {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "screwik/error.hpp"
 #include "screwik/lie_group.hpp"
@@ -165,6 +166,15 @@ TEST(Goal, KindsHaveTheirNames) {
   EXPECT_EQ(std::string(to_string(GoalKind::kOrientation)), "orientation");
   EXPECT_FALSE(parse_goal_kind("Pose").has_value());
   EXPECT_FALSE(parse_goal_kind("").has_value());
+  const std::vector<std::string> kinds = {"pose", "position", "orientation",
+                                          "axis", "bounded",  "weighted"};
+  EXPECT_EQ(goal_kind_names(), kinds);
+  for (const std::string& name : goal_kind_names())
+    EXPECT_EQ(to_string(*parse_goal_kind(name)), name);
+  const std::vector<std::string> frames = {"tool", "base"};
+  EXPECT_EQ(error_frame_names(), frames);
+  for (const std::string& name : frames) EXPECT_EQ(to_string(*parse_error_frame(name)), name);
+  EXPECT_FALSE(parse_error_frame("world").has_value());
 }
 
 }  // namespace

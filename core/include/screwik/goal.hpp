@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "screwik/lie_group.hpp"
 #include "screwik/pose_error.hpp"
@@ -21,6 +22,8 @@ enum class GoalKind { kPose, kPosition, kOrientation, kAxis, kBounded, kWeighted
 const char* to_string(GoalKind kind);
 // The kind of one of those names; nullopt for any other text.
 std::optional<GoalKind> parse_goal_kind(std::string_view name);
+// Every kind's name, in the order of the enum (for option checks and error messages).
+std::vector<std::string> goal_kind_names();
 
 // The frame the log-map pose error of bounded and weighted goals is written in.
 enum class ErrorFrame { kTool, kBase };
@@ -28,6 +31,8 @@ enum class ErrorFrame { kTool, kBase };
 const char* to_string(ErrorFrame frame);
 // The frame of one of those names; nullopt for any other text.
 std::optional<ErrorFrame> parse_error_frame(std::string_view name);
+// "tool", "base".
+std::vector<std::string> error_frame_names();
 
 // The log-map error of a tool at `pose` from the goal pose `goal` (R_e, P_e), position first:
 //   tool frame (TRAC-IK's diffRelative): (R_eᵀ(P − P_e), log(R_eᵀ R)),

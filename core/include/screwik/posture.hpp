@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "screwik/robot.hpp"
 #include "screwik/workspace.hpp"
@@ -22,6 +23,8 @@ enum class PostureKind {
 const char* to_string(PostureKind kind);
 // The kind of that name; nullopt for any other text.
 std::optional<PostureKind> parse_posture_kind(std::string_view name);
+// Every kind's name, in the order of the enum (for option checks and error messages).
+std::vector<std::string> posture_kind_names();
 
 struct PostureOptions {
   PostureKind kind = PostureKind::kNone;

@@ -4,7 +4,9 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "screwik/robot.hpp"
 #include "screwik/workspace.hpp"
@@ -22,6 +24,8 @@ enum class Selection {
 const char* to_string(Selection selection);
 // The selection of that name; nullopt for any other text.
 std::optional<Selection> parse_selection(std::string_view name);
+// Every selection's name, in the order of the enum (for option checks and error messages).
+std::vector<std::string> selection_names();
 
 // Measures of the body Jacobian at the tool with its linear rows divided by L
 // (Robot::length_scale), so that neither the model's length unit nor its base frame changes them.

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "screwik/model_file.hpp"
@@ -125,6 +126,15 @@ TEST(Posture, ChangesNothingWithoutSelfMotion) {
     EXPECT_EQ(improved.posture_steps, 0);
     EXPECT_EQ(improved.q, plain.q);
   }
+}
+
+TEST(Posture, KindsHaveTheirNames) {
+  const std::vector<std::string> expected = {"none", "preferred", "manipulability"};
+  EXPECT_EQ(posture_kind_names(), expected);
+  for (const std::string& name : expected) {
+    EXPECT_EQ(to_string(*parse_posture_kind(name)), name);
+  }
+  EXPECT_FALSE(parse_posture_kind("upright").has_value());
 }
 
 TEST(Posture, OptionsThatDoNotFitTheRobotAreInvalidInput) {

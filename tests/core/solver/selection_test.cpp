@@ -12,6 +12,8 @@
 #include <numbers>
 #include <random>
 #include <span>
+#include <string>
+#include <vector>
 
 #include "screwik/joint_configuration.hpp"
 #include "screwik/lie_group.hpp"
@@ -357,6 +359,8 @@ TEST(Selection, NamesRoundTrip) {
     EXPECT_EQ(parse_selection(to_string(select)), select);
   }
   EXPECT_FALSE(parse_selection("fastest"));
+  const std::vector<std::string> expected = {"first", "closest", "manipulability", "condition"};
+  EXPECT_EQ(selection_names(), expected);
 }
 
 TEST_F(Ur5WithLm, SolveAllFindsEveryAnalyticSolutionWithNoneSpuriousOrDuplicated) {
