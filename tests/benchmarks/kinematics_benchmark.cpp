@@ -1,7 +1,9 @@
 // The cost of one evaluation on the hot path, per robot: forward kinematics (eq. 1), the objective
 // (eq. 22), with its gradient (eqs. 33–39) and its Hessian (eqs. 40–53), and the residual with its
-// Jacobian (least-squares backends). Each call takes the next of 256 random configurations, so
-// that branch prediction and the trigonometric functions see varied inputs.
+// Jacobian (least-squares backends), and the gradient of the posture cost −σ_1⋯σ_r (posture.hpp):
+// the analytic one against the central differences of 2n cost() evaluations it replaced, written
+// out here as the peer. Each call takes the next of 256 random configurations, so that branch
+// prediction and the trigonometric functions see varied inputs.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -10,6 +12,7 @@
 
 #include "screwik/model_file.hpp"
 #include "screwik/objective.hpp"
+#include "screwik/posture.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "support/random_robots.hpp"
 
@@ -99,6 +102,38 @@ void ResidualAndJacobian(benchmark::State& state, const std::string& name) {
   }
 }
 
+void ManipulabilityGradientAnalytic(benchmark::State& state, const std::string& name) {
+  const Robot robot = builtin_robot(name);
+  const std::vector<Eigen::VectorXd> qs = random_configurations(robot);
+  PostureWorkspace posture(robot);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        posture.cost_gradient(robot, PostureKind::kManipulability, qs[k++ & (kConfigurations - 1)])
+            .data());
+  }
+}
+
+void ManipulabilityGradientCentralDifferences(benchmark::State& state, const std::string& name) {
+  const Robot robot = builtin_robot(name);
+  const std::vector<Eigen::VectorXd> qs = random_configurations(robot);
+  PostureWorkspace posture(robot);
+  Eigen::VectorXd probe(robot.dof()), gradient(robot.dof());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Eigen::VectorXd& q = qs[k++ & (kConfigurations - 1)];
+    for (int i = 0; i < robot.dof(); ++i) {
+      const double h = robot.joint(i).is_revolute() ? 1e-6 : 1e-6 * robot.length_scale();
+      probe = q;
+      probe[i] += h;
+      const double plus = posture.cost(robot, PostureKind::kManipulability, probe);
+      probe[i] -= 2.0 * h;
+      gradient[i] = (plus - posture.cost(robot, PostureKind::kManipulability, probe)) / (2.0 * h);
+    }
+    benchmark::DoNotOptimize(gradient.data());
+  }
+}
+
 BENCHMARK_CAPTURE(ForwardKinematics, ur5, std::string("ur5"));
 BENCHMARK_CAPTURE(ForwardKinematics, wam7r, std::string("wam7r"));
 BENCHMARK_CAPTURE(Value, ur5, std::string("ur5"));
@@ -109,6 +144,10 @@ BENCHMARK_CAPTURE(ValueGradientHessian, ur5, std::string("ur5"));
 BENCHMARK_CAPTURE(ValueGradientHessian, wam7r, std::string("wam7r"));
 BENCHMARK_CAPTURE(ResidualAndJacobian, ur5, std::string("ur5"));
 BENCHMARK_CAPTURE(ResidualAndJacobian, wam7r, std::string("wam7r"));
+BENCHMARK_CAPTURE(ManipulabilityGradientAnalytic, ur5, std::string("ur5"));
+BENCHMARK_CAPTURE(ManipulabilityGradientAnalytic, wam7r, std::string("wam7r"));
+BENCHMARK_CAPTURE(ManipulabilityGradientCentralDifferences, ur5, std::string("ur5"));
+BENCHMARK_CAPTURE(ManipulabilityGradientCentralDifferences, wam7r, std::string("wam7r"));
 
 }  // namespace
 }  // namespace screwik

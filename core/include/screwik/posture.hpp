@@ -53,17 +53,27 @@ class PostureWorkspace {
   // kNone 0. Allocates nothing.
   double cost(const Robot& robot, PostureKind kind, const Eigen::Ref<const Eigen::VectorXd>& q);
 
+  // ∇cost at q (per radian, or per length unit of a prismatic joint), analytic for every kind, as a
+  // reference into this workspace. kManipulability's leaves out the terms of singular values
+  // below 1e-8 σ_1, so it is 0 at a singularity, where σ_1⋯σ_r is not differentiable. Allocates
+  // nothing.
+  const Eigen::VectorXd& cost_gradient(const Robot& robot, PostureKind kind,
+                                       const Eigen::Ref<const Eigen::VectorXd>& q);
+
   // `direction` = −N ∇cost at q, N the projector onto the null space of the 6×n space Jacobian
   // (linear rows divided by L): to first order a move along it keeps the tool's pose. Returns
   // false when that projection vanishes (no self-motion lowers the cost, e.g. a 6-joint arm away
-  // from singularities). kManipulability's gradient is by central differences. Allocates nothing.
+  // from singularities). Allocates nothing.
   bool descend(const Robot& robot, PostureKind kind, const Eigen::Ref<const Eigen::VectorXd>& q);
 
   Eigen::VectorXd direction, trial;
 
  private:
-  Eigen::VectorXd centre_, weights_, gradient_, probe_;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_;
+  // ∂(σ_1⋯σ_r)/∂q into gradient_ (forward_kinematics into kinematics_, J̃ into jacobian_).
+  void manipulability_gradient(const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+  Eigen::VectorXd centre_, weights_, gradient_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian_, product_gradient_;
   Workspace kinematics_;
 };
 

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -125,6 +126,48 @@ TEST(Posture, ChangesNothingWithoutSelfMotion) {
     const SolveResult improved = solver.solve(objective, *target.seed, posture);
     EXPECT_EQ(improved.posture_steps, 0);
     EXPECT_EQ(improved.q, plain.q);
+  }
+}
+
+// The analytic gradient of each cost (the manipulability's by Lie brackets) against five-point
+// differences of cost(), whose manipulability is jacobian_measures' eigenvalues, on every built-in
+// robot (3 to 7 joints, prismatic ones among them) and the limited WAM. Differences
+// of 1e-6 are too noisy for this check: on the Stanford arm they stray by 6e-4 of the gradient,
+// and shrink with the step as noise does; with 1e-3 the worst seen is 3e-6.
+TEST(Posture, CostGradientsMatchFivePointDifferences) {
+  std::vector<Robot> robots;
+  for (const char* name : {"3r", "3p", "scara", "stanford", "ur5", "wam7r"}) {
+    robots.push_back(builtin_robot(name));
+  }
+  robots.push_back(limited_wam());
+  std::mt19937_64 random(11);
+  for (const Robot& robot : robots) {
+    PostureWorkspace posture(robot);
+    posture.prepare(robot, PostureOptions{});
+    for (int trial = 0; trial < 5; ++trial) {
+      Eigen::VectorXd q = robot.nominal_configuration();
+      for (int i = 0; i < robot.dof(); ++i) {
+        const double reach = robot.joint(i).is_revolute() ? 1.5 : 0.2 * robot.length_scale();
+        q[i] += std::uniform_real_distribution<double>(-reach, reach)(random);
+      }
+      for (const PostureKind kind : {PostureKind::kPreferred, PostureKind::kManipulability}) {
+        const Eigen::VectorXd analytic = posture.cost_gradient(robot, kind, q);
+        Eigen::VectorXd numeric(robot.dof());
+        for (int i = 0; i < robot.dof(); ++i) {
+          const double h = robot.joint(i).is_revolute() ? 1e-3 : 1e-3 * robot.length_scale();
+          const auto cost_at = [&](double steps) {
+            Eigen::VectorXd probe = q;
+            probe[i] += steps * h;
+            return posture.cost(robot, kind, probe);
+          };
+          numeric[i] = (8.0 * (cost_at(1) - cost_at(-1)) - (cost_at(2) - cost_at(-2))) / (12.0 * h);
+        }
+        const double scale = std::abs(posture.cost(robot, kind, q)) + numeric.cwiseAbs().maxCoeff();
+        EXPECT_LE((analytic - numeric).cwiseAbs().maxCoeff(), 2e-5 * scale)
+            << robot.name() << " " << to_string(kind) << " trial " << trial << "\nanalytic "
+            << analytic.transpose() << "\nnumeric  " << numeric.transpose();
+      }
+    }
   }
 }
 
