@@ -2,11 +2,17 @@
 // an executable of its own since the allocator replacement is global).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+#include <vector>
+
 #include "screwik/backends/native.hpp"
 #include "screwik/batch.hpp"
 #include "screwik/model_file.hpp"
+#include "screwik/posture.hpp"
 #include "screwik/random_targets.hpp"
 #include "support/allocation_counter.hpp"
+#include "support/random_robots.hpp"
 
 namespace screwik {
 namespace {
@@ -50,6 +56,28 @@ TEST(BatchAllocation, PostureStepsAllocateNothing) {
   EXPECT_GT(steps, 0) << "no posture step was kept: the test shows less";
   const long count = test::allocations_during([&] { batch.solve(targets, options, results); });
   EXPECT_EQ(count, 0);
+}
+
+// The manipulability gradient and the null-space step on a chain of 12 joints, where Eigen's
+// dynamic-size products and decompositions would take their heap paths.
+TEST(BatchAllocation, PostureGradientOfALongChainAllocatesNothing) {
+  std::mt19937_64 rng(5);
+  test::RandomChainOptions chain;
+  chain.min_dof = chain.max_dof = 12;
+  const Robot robot = test::random_chain(rng, chain);
+  PostureWorkspace posture(robot);
+  posture.prepare(robot, PostureOptions{});
+  std::vector<Eigen::VectorXd> qs;
+  for (int k = 0; k < 8; ++k) qs.push_back(test::random_configuration(robot, rng));
+  double sum = 0.0;
+  const long count = test::allocations_during([&] {
+    for (const Eigen::VectorXd& q : qs) {
+      sum += posture.cost_gradient(robot, PostureKind::kManipulability, q).sum();
+      posture.descend(robot, PostureKind::kManipulability, q);
+    }
+  });
+  EXPECT_EQ(count, 0);
+  EXPECT_TRUE(std::isfinite(sum));
 }
 
 // With helper threads, starting them allocates, but no more for four times the targets.
