@@ -18,6 +18,17 @@ option(SCREWIK_BUILD_TESTS "Build the tests" ON)
 option(SCREWIK_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 option(SCREWIK_BUILD_PYTHON "Build the Python package (when pybind11 is found)" ON)
 option(SCREWIK_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
+option(SCREWIK_USE_CCACHE "Compile through ccache when it is installed" ON)
+
+# ccache lets the package tests' nested builds (tests/package) reuse this build's objects: a
+# library's sources compile with the same command whether it is static or shared (DEFINE_SYMBOL
+# is cleared in cmake/ScrewikComponent.cmake, and every object is PIC).
+if(SCREWIK_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(SCREWIK_CCACHE_PROGRAM ccache)
+  if(SCREWIK_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${SCREWIK_CCACHE_PROGRAM})
+  endif()
+endif()
 
 include(GNUInstallDirs)
 include(cmake/ScrewikComponent.cmake)

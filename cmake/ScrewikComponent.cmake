@@ -16,7 +16,9 @@ function(screwik_install_component name)
     if(type STREQUAL "STATIC_LIBRARY")
       list(APPEND packages ${C_LINK_ONLY_PACKAGES})
     elseif(type STREQUAL "SHARED_LIBRARY")
-      set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN"
+      # No <target>_EXPORTS define (screwik exports no symbols by macro): the objects compile as
+      # in a static build, so ccache serves one build's objects to the other.
+      set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN" DEFINE_SYMBOL ""
         VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
     endif()
   endforeach()

@@ -8,7 +8,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build
+  build-essential cmake ninja-build ccache
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libceres-dev libnlopt-dev libnlopt-cxx-dev liborocos-kdl-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -17,8 +17,8 @@ packages=(
 )
 
 # clang-14 with its sanitizer and libFuzzer runtimes (libclang-rt-14-dev); it builds against
-# libstdc++, so libc++ is not needed. ccache makes rebuilds of the sanitized trees quick.
-sanitizer_packages=(clang-14 libclang-rt-14-dev llvm-14 ccache)
+# libstdc++, so libc++ is not needed.
+sanitizer_packages=(clang-14 libclang-rt-14-dev llvm-14)
 
 if [[ "${1:-}" == "--print-packages" ]]; then
   case "${2:-}" in
