@@ -15,6 +15,9 @@ jobs=${SCREWIK_JOBS:-$(nproc)}
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # With debug info ccache hashes the build directory too; without it, the package tests' nested
+  # builds (tests/package) reuse this build's objects.
+  export CCACHE_NOHASHDIR=1
 fi
 # Reports with file and line (llvm-14's symbolizer is not on PATH under that name).
 if [[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]]; then
@@ -28,7 +31,9 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-
 case "$mode" in
   asan)
     flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-    cmake -S "$root" -B "$build" "${common[@]}" "-DCMAKE_CXX_FLAGS=$flags"
+    # The benchmarks are not a test: they are built and run in Release builds only.
+    cmake -S "$root" -B "$build" "${common[@]}" "-DCMAKE_CXX_FLAGS=$flags" \
+      -DSCREWIK_BUILD_BENCHMARKS=OFF
     cmake --build "$build" -j "$jobs"
     # Leaks inside urdfdom (third-party) only; none in screwik (tests/sanitizers/lsan.supp).
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1
