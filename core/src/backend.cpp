@@ -25,6 +25,10 @@ const char* to_string(SolveStatus status) {
       return "local_minimum";
     case SolveStatus::kInvalidInput:
       return "invalid_input";
+    case SolveStatus::kStopped:
+      return "stopped";
+    case SolveStatus::kRejected:
+      return "rejected";
   }
   return "invalid_input";
 }
@@ -184,6 +188,10 @@ void SolveMonitor::finish(const Eigen::VectorXd& q, const RunEnd& end, Workspace
     result_.message = "backend claimed convergence but the " +
                       std::string(to_string(objective_.goal().kind())) +
                       " error is above tolerance";
+  }
+  if (result_.status != SolveStatus::kConverged && stop_requested()) {
+    result_.status = SolveStatus::kStopped;
+    result_.message = "stopped";
   }
   result_.elapsed_us = elapsed_us();
 }

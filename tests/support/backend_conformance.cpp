@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <stop_token>
 #include <string>
 #include <thread>
 #include <vector>
@@ -192,6 +193,28 @@ TEST_P(BackendTest, ReportsTheTimeLimitWhenTheBudgetIsSpent) {
   const SolveResult result = backend()->solve(objective, paper.theta_in.at("in"), options);
   EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.brief_report();
   EXPECT_LE(result.iterations, 1) << result.brief_report();
+  EXPECT_TRUE(result.q.allFinite());
+}
+
+// A stop (RunOptions::stop) requested before the run ends it at its first check: no iteration,
+// or at most one unit of work (KDL's slice of at most 10 iterations, NLopt's first evaluations),
+// on an unreachable goal at tolerances of 0 and a billion iterations. (A stop from another thread
+// during a run: search_test.cpp.)
+TEST_P(BackendTest, AStopRequestedBeforeTheRunEndsIt) {
+  const Robot robot = builtin_robot("wam7r");
+  const auto& paper = test::paper_robot("wam7r");
+  Eigen::Matrix4d far = paper.T_goal_computed;
+  far.topRightCorner<3, 1>() *= 100.0;
+  RunOptions options = standard_options(1000000000);
+  options.tol_rot = 0.0;
+  options.tol_pos = 0.0;
+  std::stop_source source;
+  source.request_stop();
+  options.stop = source.get_token();
+  const SolveResult result =
+      backend()->solve(Objective(robot, far), paper.theta_in.at("in"), options);
+  EXPECT_EQ(result.status, SolveStatus::kStopped) << result.brief_report();
+  EXPECT_LE(result.iterations, 10) << result.brief_report();
   EXPECT_TRUE(result.q.allFinite());
 }
 

@@ -16,8 +16,9 @@ namespace screwik::ceres_backend {
 namespace {
 
 // Ends the Ceres run as soon as the current iterate meets the eq-77 tolerances or the time
-// budget is spent, and records the trace. Ceres has copied the iterate into the parameter block
-// before it calls this (Solver::Options::update_state_every_iteration).
+// budget is spent, aborts it once a stop is requested (RunOptions::stop), and records the trace.
+// Ceres has copied the iterate into the parameter block before it calls this
+// (Solver::Options::update_state_every_iteration).
 class StopOnPoseError final : public ceres::IterationCallback {
  public:
   // The residual, the kinematics and the parameter block q of the workspace this belongs to.
@@ -47,6 +48,7 @@ class StopOnPoseError final : public ceres::IterationCallback {
     monitor_->record(summary.iteration, f, error,
                      summary.iteration == 0 ? steps::kNone : steps::kOther);
     converged_ = monitor_->converged(error);
+    if (!converged_ && monitor_->stop_requested()) return ceres::SOLVER_ABORT;
     out_of_time_ = !converged_ && monitor_->out_of_time();
     return converged_ || out_of_time_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
                                       : ceres::SOLVER_CONTINUE;
@@ -195,6 +197,7 @@ RunEnd CeresBackend::run(const Objective& objective, const Eigen::VectorXd& seed
   q = ws.q;
   const PoseError error = objective.pose_error(ws.q, ws.kinematics);
   if (monitor.converged(error)) return {SolveStatus::kConverged, iterations, {}};
+  if (monitor.stop_requested()) return {SolveStatus::kStopped, iterations, {}};
   if (ws.stop.out_of_time() ||
       (summary.termination_type == ceres::NO_CONVERGENCE && iterations < options.max_iterations)) {
     return {SolveStatus::kTimeLimit, iterations, {}};

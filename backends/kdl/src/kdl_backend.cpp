@@ -337,9 +337,16 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
   int iterations = 0;
   SolveStatus status = SolveStatus::kLocalMinimum;
   std::string_view message;
+  const int longest_slice = options.stop.stop_possible()
+                                ? std::min(parameters_.slice_iterations, kStoppableSliceIterations)
+                                : parameters_.slice_iterations;
   while (true) {
     if (monitor.converged(error)) {
       status = SolveStatus::kConverged;
+      break;
+    }
+    if (monitor.stop_requested()) {
+      status = SolveStatus::kStopped;
       break;
     }
     if (monitor.out_of_time()) {
@@ -350,9 +357,8 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
       status = SolveStatus::kIterationLimit;
       break;
     }
-    const int slice =
-        std::min(ws.slice_length(parameters_.slice_iterations, monitor.remaining_seconds()),
-                 options.max_iterations - iterations);
+    const int slice = std::min(ws.slice_length(longest_slice, monitor.remaining_seconds()),
+                               options.max_iterations - iterations);
     to_kdl_joints(robot, q, k, ws.q_in);
     const auto slice_start = std::chrono::steady_clock::now();
     const SliceOutcome outcome = ws.run_slice(target, task, static_cast<unsigned>(slice), eps);

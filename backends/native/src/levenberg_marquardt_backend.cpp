@@ -100,6 +100,10 @@ RunEnd LevenbergMarquardtBackend::run(const Objective& objective, const Eigen::V
       monitor.converged(error) ? SolveStatus::kConverged : SolveStatus::kIterationLimit;
   std::string_view message;
   while (status == SolveStatus::kIterationLimit && iterations < options.max_iterations) {
+    if (monitor.stop_requested()) {
+      status = SolveStatus::kStopped;
+      break;
+    }
     if (monitor.out_of_time()) {
       status = SolveStatus::kTimeLimit;
       break;

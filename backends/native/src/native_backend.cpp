@@ -93,6 +93,10 @@ RunEnd NativeBackend::run(const Objective& objective, const Eigen::VectorXd& see
     status = SolveStatus::kConverged;
   } else {
     while (iterations < options.max_iterations) {
+      if (monitor.stop_requested()) {
+        status = SolveStatus::kStopped;
+        break;
+      }
       if (monitor.out_of_time()) {
         status = SolveStatus::kTimeLimit;
         break;

@@ -31,7 +31,7 @@ struct Algorithm {
 // allocates and clears all of it on every run.
 constexpr unsigned kVectorStorage = 10;
 
-enum class StopReason { kNone, kConverged, kTimeLimit, kIterationLimit };
+enum class StopReason { kNone, kConverged, kTimeLimit, kIterationLimit, kStopped };
 
 double evaluate(unsigned n, const double* x, double* gradient, void* data);
 
@@ -113,6 +113,8 @@ double evaluate(unsigned n, const double* x, double* gradient, void* data) {
   if (ws.monitor->converged(error)) {
     ws.best_q = q;
     ws.reason = StopReason::kConverged;
+  } else if (ws.monitor->stop_requested()) {
+    ws.reason = StopReason::kStopped;
   } else if (ws.monitor->out_of_time()) {
     ws.reason = StopReason::kTimeLimit;
   } else if (iteration >= ws.max_iterations) {
@@ -204,6 +206,8 @@ RunEnd NloptBackend::run(const Objective& objective, const Eigen::VectorXd& seed
       return {SolveStatus::kTimeLimit, iterations, {}};
     case StopReason::kIterationLimit:
       return {SolveStatus::kIterationLimit, iterations, {}};
+    case StopReason::kStopped:
+      return {SolveStatus::kStopped, iterations, {}};
     case StopReason::kNone:
       break;
   }

@@ -32,6 +32,9 @@ class SolveMonitor {
   // True once the run's time budget is spent — but never on the run's first call, so that a
   // backend asking before each step makes one step even on a budget of 0.
   bool out_of_time();
+  // True once a stop is requested (RunOptions::stop): the backend ends its run after the current
+  // iteration (or its documented unit of work), and the run reports SolveStatus::kStopped.
+  bool stop_requested() const { return options_.stop.stop_requested(); }
   double elapsed_us() const;
   // The end of the run's budget, for inner loops to test between their own steps.
   const Deadline& deadline() const { return deadline_; }
@@ -49,7 +52,8 @@ class SolveMonitor {
   // Empty when the seed and the options can be solved with, else why not.
   std::string check(const Eigen::VectorXd& seed) const;
   // Fills q, f, errors (from screwik's own FK of q), iterations, time and status. A q outside
-  // the limits or above the tolerances is never reported as converged.
+  // the limits or above the tolerances is never reported as converged; a run that did not
+  // converge once a stop was requested is reported as kStopped, whatever the backend said.
   void finish(const Eigen::VectorXd& q, const RunEnd& end, Workspace& ws);
   // A solve that could not run: the status and why, q (robot.dof() entries) and the errors NaN.
   void fail(SolveStatus status, std::string_view message);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <stop_token>
 
 #include "screwik/robot.hpp"
 
@@ -27,6 +28,10 @@ struct RunOptions {
   std::optional<double> lambda;
   // Record a TraceEntry per iteration in SolveResult::trace.
   bool record_trace = false;
+  // A stop requested from any thread ends the run with SolveStatus::kStopped, at the latest after
+  // the backend's unit of work (SolveMonitor::stop_requested, backend_support.hpp;
+  // SearchHooks::stop, search.hpp, says what each backend's unit is).
+  std::stop_token stop;
 
   double position_tolerance(const Robot& robot) const {
     return tol_pos.value_or(1e-9 * robot.length_scale());

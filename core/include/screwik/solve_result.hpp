@@ -12,8 +12,20 @@
 
 namespace screwik {
 
-enum class SolveStatus { kConverged, kIterationLimit, kTimeLimit, kLocalMinimum, kInvalidInput };
-// "converged", "iteration_limit", "time_limit", "local_minimum", "invalid_input".
+// kStopped: a stop token (SearchHooks::stop, search.hpp) ended the run or the search. kRejected:
+// candidates converged, but SearchHooks::accept or SolverOptions::consistency_limits refused them
+// all.
+enum class SolveStatus {
+  kConverged,
+  kIterationLimit,
+  kTimeLimit,
+  kLocalMinimum,
+  kInvalidInput,
+  kStopped,
+  kRejected
+};
+// "converged", "iteration_limit", "time_limit", "local_minimum", "invalid_input", "stopped",
+// "rejected".
 const char* to_string(SolveStatus status);
 
 // The kind of step an iteration took, as a label ("newton", "damped_gauss_newton", …). Each
@@ -61,6 +73,10 @@ struct SolveResult {
   Selection selected_by = Selection::kFirst;  // the Solver's criterion that chose q
   int solutions_seen = 0;  // distinct converged solutions seen (a single backend: 1 or 0)
   int posture_steps = 0;   // the Solver's posture steps kept (SolverOptions::posture)
+  // Converged candidates the Solver refused: by SearchHooks::accept, and by
+  // SolverOptions::consistency_limits (tested first, so a candidate counts once).
+  int rejected_by_accept = 0;
+  int rejected_by_limits = 0;
   std::vector<TraceEntry> trace;
 
   bool converged() const { return status == SolveStatus::kConverged; }

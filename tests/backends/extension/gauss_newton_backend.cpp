@@ -59,6 +59,10 @@ class GaussNewtonBackend final : public Backend {
     RunEnd end{SolveStatus::kIterationLimit, 0, ""};
     while (!monitor.converged(error)) {
       if (end.iterations >= options.max_iterations) break;
+      if (monitor.stop_requested()) {
+        end.status = SolveStatus::kStopped;
+        break;
+      }
       if (monitor.out_of_time()) {
         end.status = SolveStatus::kTimeLimit;
         break;

@@ -18,7 +18,8 @@
 // (shorter slices cost LMA most of its successes within a 5 ms budget; docs/benchmark.md). Under
 // a time budget, a slice is one iteration long once what is left of the budget may not hold a
 // full slice (timed from the workspace's earlier slices), so that a run overruns its budget by
-// at most about one iteration.
+// at most about one iteration. A run that can be stopped (RunOptions::stop, SearchHooks::stop)
+// uses slices of at most kStoppableSliceIterations, and ends within one slice of the request.
 //
 // KDL's own eps is set from our tolerances so that KDL does not stop before they hold: NR_JL
 // tests each twist component, so eps = min(tol_pos/√3, tol_rot/√6); LMA tests the weighted twist
@@ -50,6 +51,9 @@ namespace screwik {
 
 // Registers kdl-nr-jl and kdl-lma.
 void register_kdl_backends(BackendRegistry& registry = BackendRegistry::global());
+
+// The longest slice of a run that can be stopped: a stop ends it within this many iterations.
+inline constexpr int kStoppableSliceIterations = 10;
 
 // kdl-nr-jl's and kdl-lma's options.
 struct KdlOptions {
