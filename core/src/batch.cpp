@@ -22,14 +22,15 @@ BatchSolver::BatchSolver(const Solver& solver, const Robot& robot, int threads)
 
 namespace {
 
-// No solution: q and the errors are NaN.
-void mark_invalid(SolveResult& result, int dof, std::size_t index, const std::string& why) {
+// No solution, with `status`: q and the errors are NaN.
+void mark_unsolved(SolveResult& result, SolveStatus status, int dof, std::size_t index,
+                   const std::string& why) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   result.q.setConstant(dof, nan);
   result.err_rot = result.err_pos = result.f = nan;
   result.backend.clear();
   result.trace.clear();
-  result.status = SolveStatus::kInvalidInput;
+  result.status = status;
   result.message = "target " + std::to_string(index) + ": " + why;
   result.iterations = 0;
   result.restart = 0;
@@ -40,7 +41,8 @@ void mark_invalid(SolveResult& result, int dof, std::size_t index, const std::st
 }  // namespace
 
 BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const SolverOptions& options,
-                                std::vector<SolveResult>& results, const BatchControl& control) {
+                                std::vector<SolveResult>& results, const BatchControl& control,
+                                const SearchHooks& hooks) {
   const std::size_t total = targets.size();
   results.resize(total);
   solved_.assign(total, 0);
@@ -49,6 +51,11 @@ BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const Solver
   std::mutex progress_mutex;
   std::size_t done = 0;
   std::exception_ptr failure;
+  // The batch's stop (else the hooks' own) is each solve's stop. (Copying empty hooks allocates
+  // nothing.)
+  SearchHooks target_hooks = hooks;
+  if (control.stop.stop_possible()) target_hooks.stop = control.stop;
+  const std::stop_token& stop = target_hooks.stop;
 
   const auto solve_target = [&](std::size_t i, Solver::Workspace& ws) {
     const Target& target = targets[i];
@@ -57,14 +64,14 @@ BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const Solver
     try {
       robot_.check_configuration(seed, "seed");
       const Objective objective(robot_, target.goal_to_reach());
-      solver_.solve(objective, seed, options, ws, result);
+      solver_.solve(objective, seed, options, target_hooks, ws, result);
     } catch (const InputError& error) {
-      mark_invalid(result, robot_.dof(), i, error.what());
+      mark_unsolved(result, SolveStatus::kInvalidInput, robot_.dof(), i, error.what());
     }
   };
   const auto work = [&](Solver::Workspace& ws) {
     try {
-      while (!control.stop.stop_requested() && !failed.load(std::memory_order_relaxed)) {
+      while (!stop.stop_requested() && !failed.load(std::memory_order_relaxed)) {
         const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
         if (i >= total) return;
         solve_target(i, ws);
@@ -104,10 +111,11 @@ BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const Solver
 
   BatchSummary summary;
   for (std::size_t i = 0; i < total; ++i) {
-    if (solved_[i]) {
+    if (!solved_[i]) {
+      mark_unsolved(results[i], SolveStatus::kStopped, robot_.dof(), i,
+                    "not solved: the batch was stopped");
+    } else if (results[i].status != SolveStatus::kStopped) {
       ++summary.solved;
-    } else {
-      mark_invalid(results[i], robot_.dof(), i, "not solved: the batch was stopped");
     }
   }
   summary.stopped = summary.solved < total;
@@ -117,10 +125,10 @@ BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const Solver
 std::vector<SolveResult> solve_batch(const Solver& solver, const Robot& robot,
                                      const std::vector<Target>& targets,
                                      const SolverOptions& options, int threads,
-                                     const BatchControl& control) {
+                                     const BatchControl& control, const SearchHooks& hooks) {
   BatchSolver batch(solver, robot, threads);
   std::vector<SolveResult> results;
-  batch.solve(targets, options, results, control);
+  batch.solve(targets, options, results, control, hooks);
   return results;
 }
 

@@ -1,8 +1,27 @@
 #include "screwik/configuration_sampler.hpp"
 
+#include <algorithm>
+
+#include "screwik/joint_configuration.hpp"
+
 namespace screwik {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// The range sample() draws joint i from.
+void joint_range(const Robot& robot, int i, double& lo, double& hi) {
+  const Joint& j = robot.joint(i);
+  lo = -kPi;
+  hi = kPi;
+  if (j.has_limits) {
+    lo = j.lower;
+    hi = j.upper;
+  } else if (j.is_prismatic()) {
+    lo = -robot.length_scale();
+    hi = robot.length_scale();
+  }
+}
+
 }  // namespace
 
 double ConfigurationSampler::uniform() {
@@ -15,17 +34,10 @@ double ConfigurationSampler::uniform() {
 
 void ConfigurationSampler::sample(const Robot& robot, Eigen::Ref<Eigen::VectorXd> q) {
   for (int i = 0; i < robot.dof(); ++i) {
-    const Joint& j = robot.joint(i);
-    double lo = -kPi, hi = kPi;
-    if (j.has_limits) {
-      lo = j.lower;
-      hi = j.upper;
-    } else if (j.is_prismatic()) {
-      lo = -robot.length_scale();
-      hi = robot.length_scale();
-    }
+    double lo, hi;
+    joint_range(robot, i, lo, hi);
     // (−π, π] for continuous joints: the upper end is reachable, the lower one is not.
-    q[i] = j.is_continuous() ? hi - (hi - lo) * uniform() : lo + (hi - lo) * uniform();
+    q[i] = robot.joint(i).is_continuous() ? hi - (hi - lo) * uniform() : lo + (hi - lo) * uniform();
   }
 }
 
@@ -33,6 +45,24 @@ Eigen::VectorXd ConfigurationSampler::sample(const Robot& robot) {
   Eigen::VectorXd q(robot.dof());
   sample(robot, q);
   return q;
+}
+
+void ConfigurationSampler::sample_near(const Robot& robot,
+                                       const Eigen::Ref<const Eigen::VectorXd>& centre,
+                                       const Eigen::Ref<const Eigen::VectorXd>& radius,
+                                       Eigen::Ref<Eigen::VectorXd> q) {
+  for (int i = 0; i < robot.dof(); ++i) {
+    double lo, hi;
+    joint_range(robot, i, lo, hi);
+    const double u = uniform();
+    const double c = centre[i], r = radius[i];
+    if (robot.joint(i).is_continuous()) {
+      q[i] = r < kPi ? wrap_angle(c - r + 2.0 * r * u) : hi - (hi - lo) * u;
+      continue;
+    }
+    const double near_lo = std::clamp(c - r, lo, hi), near_hi = std::clamp(c + r, lo, hi);
+    q[i] = near_lo + (near_hi - near_lo) * u;
+  }
 }
 
 }  // namespace screwik

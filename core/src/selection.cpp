@@ -20,6 +20,7 @@ constexpr struct {
 }  // namespace
 
 const char* to_string(Selection selection) {
+  if (selection == Selection::kCustom) return "custom";
   for (const auto& entry : kNames) {
     if (entry.selection == selection) return entry.name;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 #include "screwik/configuration_sampler.hpp"
@@ -22,8 +23,8 @@ constexpr std::size_t kReservedSolutions = 16;
 
 // How good a converged q is by `select` (larger is better); kClosest moves q to the
 // representative nearest the seed first.
-double score(Selection select, const Robot& robot, const Eigen::VectorXd& seed, Eigen::VectorXd& q,
-             Workspace& kinematics) {
+double score(Selection select, const Robot& robot, const Eigen::Ref<const Eigen::VectorXd>& seed,
+             Eigen::VectorXd& q, Workspace& kinematics) {
   switch (select) {
     case Selection::kClosest:
       nearest_turn(robot, q, seed);
@@ -33,6 +34,7 @@ double score(Selection select, const Robot& robot, const Eigen::VectorXd& seed, 
     case Selection::kCondition:
       return jacobian_measures(robot, q, kinematics).inverse_condition;
     case Selection::kFirst:
+    case Selection::kCustom:  // ranked by the cost hook instead
       break;
   }
   return 0.0;
@@ -54,6 +56,32 @@ bool add_if_distinct(const Robot& robot, const SolveResult& attempt, Solver::Wor
   solution.q = attempt.q;
   solution.err_rot = attempt.err_rot;
   solution.err_pos = attempt.err_pos;
+  return true;
+}
+
+// Whether a converged q is a solution: within the consistency limits around the caller's seed
+// (q's full-turn joints moved toward it by whole turns first) and accepted. Counts the refusals;
+// the limits are tested first, so that accept (a planner's collision check, say) runs only on
+// candidates that could be kept.
+bool admit(const Robot& robot, const SolverOptions& options, const SearchHooks& hooks,
+           const Eigen::Ref<const Eigen::VectorXd>& seed, Eigen::VectorXd& q, int& by_limits,
+           int& by_accept) {
+  const Eigen::VectorXd& limits = options.consistency_limits;
+  if (limits.size() != 0) {
+    nearest_turn(robot, q, seed);
+    for (int j = 0; j < robot.dof(); ++j) {
+      double difference = q[j] - seed[j];
+      if (robot.joint(j).is_continuous()) difference = wrap_angle(difference);
+      if (!(std::abs(difference) <= limits[j])) {
+        ++by_limits;
+        return false;
+      }
+    }
+  }
+  if (hooks.accept && !hooks.accept(q)) {
+    ++by_accept;
+    return false;
+  }
   return true;
 }
 
@@ -85,20 +113,34 @@ std::unique_ptr<Solver::Workspace> Solver::make_workspace(const Robot& robot) co
   return ws;
 }
 
-void Solver::solve(const Objective& objective, const Eigen::VectorXd& seed,
+void Solver::solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                   const SolverOptions& options, const SearchHooks& hooks, Workspace& ws,
+                   SolveResult& result) const {
+  search(objective, seed, options, hooks, false, ws, result);
+  improve_posture(objective, seed, options, hooks, ws, result);
+}
+
+void Solver::solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
                    const SolverOptions& options, Workspace& ws, SolveResult& result) const {
-  search(objective, seed, options, false, ws, result);
-  improve_posture(objective, options, ws, result);
+  solve(objective, seed, options, SearchHooks(), ws, result);
 }
 
-void Solver::solve_all(const Objective& objective, const Eigen::VectorXd& seed,
+void Solver::solve_all(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                       const SolverOptions& options, const SearchHooks& hooks, Workspace& ws,
+                       SolveResult& result) const {
+  search(objective, seed, options, hooks, true, ws, result);
+  improve_posture(objective, seed, options, hooks, ws, result);
+}
+
+void Solver::solve_all(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
                        const SolverOptions& options, Workspace& ws, SolveResult& result) const {
-  search(objective, seed, options, true, ws, result);
-  improve_posture(objective, options, ws, result);
+  solve_all(objective, seed, options, SearchHooks(), ws, result);
 }
 
-void Solver::improve_posture(const Objective& objective, const SolverOptions& options,
-                             Workspace& ws, SolveResult& result) const {
+void Solver::improve_posture(const Objective& objective,
+                             const Eigen::Ref<const Eigen::VectorXd>& seed,
+                             const SolverOptions& options, const SearchHooks& hooks, Workspace& ws,
+                             SolveResult& result) const {
   const PostureKind kind = options.posture.kind;
   if (kind == PostureKind::kNone || !result.converged()) return;
   using Clock = std::chrono::steady_clock;
@@ -116,6 +158,7 @@ void Solver::improve_posture(const Objective& objective, const SolverOptions& op
   double step = kFirstPostureStep;
   for (int s = 0; s < options.posture.max_steps && step >= kSmallestPostureStep; ++s) {
     if (bounded && elapsed_us() >= 1e3 * *budget) break;
+    if (hooks.stop.stop_requested()) break;
     if (!posture.descend(robot, kind, result.q)) break;
     posture.trial = result.q;
     posture.trial += (step / posture.direction.cwiseAbs().maxCoeff()) * posture.direction;
@@ -136,6 +179,9 @@ void Solver::improve_posture(const Objective& objective, const SolverOptions& op
       converged = ws.attempt.converged();
     }
     nearest_turn(robot, ws.attempt.q, result.q);
+    // A step is kept only as a solution: within the consistency limits and accepted.
+    converged = converged && admit(robot, options, hooks, seed, ws.attempt.q,
+                                   result.rejected_by_limits, result.rejected_by_accept);
     const double attempt_cost = converged ? posture.cost(robot, kind, ws.attempt.q) : cost;
     if (converged && attempt_cost < cost) {
       result.q = ws.attempt.q;
@@ -152,24 +198,31 @@ void Solver::improve_posture(const Objective& objective, const SolverOptions& op
   result.elapsed_us = elapsed_us();
 }
 
-std::vector<Solution> Solver::solve_all(const Objective& objective, const Eigen::VectorXd& seed,
-                                        const SolverOptions& options) const {
+std::vector<Solution> Solver::solve_all(const Objective& objective,
+                                        const Eigen::Ref<const Eigen::VectorXd>& seed,
+                                        const SolverOptions& options,
+                                        const SearchHooks& hooks) const {
   auto ws = make_workspace(objective.robot());
   SolveResult result;
-  solve_all(objective, seed, options, *ws, result);
+  solve_all(objective, seed, options, hooks, *ws, result);
   const std::span<const Solution> found = ws->found_solutions();
   return {found.begin(), found.end()};
 }
 
-void Solver::search(const Objective& objective, const Eigen::VectorXd& seed,
-                    const SolverOptions& options, bool search_all, Workspace& ws,
-                    SolveResult& result) const {
+void Solver::search(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                    const SolverOptions& options, const SearchHooks& hooks, bool search_all,
+                    Workspace& ws, SolveResult& result) const {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
-  if (ws.backends.size() != chain_.size() || !ws.kinematics) {
+  const auto invalid = [&](std::string message) {
     result = SolveResult();
+    result.q = Eigen::VectorXd::Constant(objective.robot().dof(),
+                                         std::numeric_limits<double>::quiet_NaN());
     result.backend = name();
-    result.message = "the workspace was not made by solver '" + name() + "'";
+    result.message = std::move(message);
+  };
+  if (ws.backends.size() != chain_.size() || !ws.kinematics) {
+    invalid("the workspace was not made by solver '" + name() + "'");
     return;
   }
   const auto elapsed_ms = [&] {
@@ -177,25 +230,38 @@ void Solver::search(const Objective& objective, const Eigen::VectorXd& seed,
   };
   const Robot& robot = objective.robot();
   result.posture_steps = 0;
+  result.rejected_by_accept = result.rejected_by_limits = 0;
   if (options.posture.kind != PostureKind::kNone) {
     std::string problem = posture_problem(robot, options.posture);
     if (!problem.empty()) {
-      result = SolveResult();
-      result.q = Eigen::VectorXd::Constant(robot.dof(), std::numeric_limits<double>::quiet_NaN());
-      result.backend = name();
-      result.message = std::move(problem);
+      invalid(std::move(problem));
       return;
     }
   }
-  const Selection select = options.select;
+  if (options.consistency_limits.size() != 0) {
+    std::string problem = consistency_limits_problem(robot, options.consistency_limits);
+    if (!problem.empty()) {
+      invalid(std::move(problem));
+      return;
+    }
+  }
+  if (options.select == Selection::kCustom && !hooks.cost) {
+    invalid("the selection 'custom' is the least of a cost hook (SearchHooks::cost); none given");
+    return;
+  }
+  // A cost replaces the caller's selection, and searches as the other selections do.
+  const Selection select = hooks.cost ? Selection::kCustom : options.select;
   // Every criterion but first, and solve_all, go on after a solution converges.
   const bool searching = search_all || select != Selection::kFirst;
   std::optional<double> budget = options.time_budget_ms;
   if (searching && !budget) budget = kDefaultSearchBudgetMs;
-  // Each run gets what is left of the budget; the other options are the caller's.
+  // Each run gets what is left of the budget and the caller's stop; the other options are the
+  // caller's.
   RunOptions& run = ws.run;
   run = options.run_options();
+  run.stop = hooks.stop;
   ws.solutions_found = 0;
+  const bool limited = options.consistency_limits.size() != 0;
 
   ConfigurationSampler sampler(options.random_seed);
   double best_f = std::numeric_limits<double>::infinity();
@@ -204,7 +270,10 @@ void Solver::search(const Objective& objective, const Eigen::VectorXd& seed,
   bool have_solution = false;
   int iterations = 0;
   int restarts_made = 0;
+  int rejected_by_accept = 0, rejected_by_limits = 0;
   bool out_of_time = false;
+  bool stopped = false;  // by hooks.stop
+  bool ended = false;    // by hooks.on_solution
   const int restarts = std::max(0, options.max_restarts);
   const auto finish = [&] {
     result.iterations = iterations;
@@ -212,15 +281,33 @@ void Solver::search(const Objective& objective, const Eigen::VectorXd& seed,
     result.elapsed_us = 1e3 * elapsed_ms();
     result.selected_by = select;
     result.solutions_seen = searching ? ws.solutions_found : (have_solution ? 1 : 0);
+    result.rejected_by_accept = rejected_by_accept;
+    result.rejected_by_limits = rejected_by_limits;
   };
-  for (int restart = 0; restart <= restarts && !out_of_time; ++restart) {
+  // The best attempt that is no solution, while no solution is known.
+  const auto keep_if_best = [&](int restart) {
+    if (!have_solution && (!have_result || ws.attempt.f < best_f)) {
+      result = ws.attempt;
+      result.restart = restart;
+      best_f = ws.attempt.f;
+      have_result = true;
+    }
+  };
+  for (int restart = 0; restart <= restarts && !out_of_time && !stopped && !ended; ++restart) {
     if (restart == 0) {
       ws.seed = seed;
+    } else if (limited) {
+      sampler.sample_near(robot, seed, options.consistency_limits, ws.seed);
+      restarts_made = restart;
     } else {
       sampler.sample(robot, ws.seed);
       restarts_made = restart;
     }
     for (std::size_t b = 0; b < chain_.size(); ++b) {
+      if (hooks.stop.stop_requested()) {
+        stopped = true;
+        break;
+      }
       if (budget) {
         const double left = *budget - elapsed_ms();
         if (left <= 0.0 && have_result) {
@@ -239,16 +326,19 @@ void Solver::search(const Objective& objective, const Eigen::VectorXd& seed,
         return;
       }
       if (ws.attempt.converged()) {
-        if (!searching) {
-          result = ws.attempt;
-          result.restart = restart;
-          have_solution = true;
-          finish();
-          return;
+        if (!admit(robot, options, hooks, seed, ws.attempt.q, rejected_by_limits,
+                   rejected_by_accept)) {
+          keep_if_best(restart);
+          break;  // a refused candidate: on to the next restart, from a new seed
         }
         // A solution met before adds nothing; a new one replaces the best if it scores higher.
-        if (add_if_distinct(robot, ws.attempt, ws)) {
-          const double attempt_score = score(select, robot, seed, ws.attempt.q, *ws.kinematics);
+        const bool distinct =
+            !searching && !hooks.on_solution ? true : add_if_distinct(robot, ws.attempt, ws);
+        if (distinct) {
+          const double attempt_score =
+              !searching   ? 0.0
+              : hooks.cost ? -hooks.cost(ws.attempt.q)
+                           : score(select, robot, seed, ws.attempt.q, *ws.kinematics);
           if (!have_solution || attempt_score > best_score) {
             result = ws.attempt;
             result.restart = restart;
@@ -256,14 +346,18 @@ void Solver::search(const Objective& objective, const Eigen::VectorXd& seed,
             have_solution = true;
             have_result = true;
           }
+          if (hooks.on_solution &&
+              !hooks.on_solution(ws.solutions[static_cast<std::size_t>(ws.solutions_found - 1)])) {
+            ended = true;
+          }
         }
+        if (!searching) ended = true;
         break;  // the chain stops at the backend that converged; on to the next restart
       }
-      if (!have_solution && (!have_result || ws.attempt.f < best_f)) {
-        result = ws.attempt;
-        result.restart = restart;
-        best_f = ws.attempt.f;
-        have_result = true;
+      keep_if_best(restart);
+      if (ws.attempt.status == SolveStatus::kStopped) {
+        stopped = true;
+        break;
       }
       if (ws.attempt.status == SolveStatus::kTimeLimit) {
         out_of_time = true;
@@ -272,18 +366,51 @@ void Solver::search(const Objective& objective, const Eigen::VectorXd& seed,
     }
   }
   finish();
-  if (!have_solution && (out_of_time || (budget && elapsed_ms() >= *budget))) {
+  if (!have_result) {
+    // Stopped before any run: no q to return.
+    result.q.setConstant(robot.dof(), std::numeric_limits<double>::quiet_NaN());
+    result.f = result.err_rot = result.err_pos = std::numeric_limits<double>::quiet_NaN();
+    result.backend = name();
+    result.restart = 0;
+    result.trace.clear();
+  }
+  if (stopped) {
+    result.status = SolveStatus::kStopped;
+    result.message = have_solution ? "stopped; q is the best solution found before the stop"
+                                   : "stopped before a solution was found";
+  } else if (have_solution) {
+    return;
+  } else if (rejected_by_accept + rejected_by_limits > 0) {
+    result.status = SolveStatus::kRejected;
+    result.message = "every converged candidate was refused (by accept or the consistency limits)";
+  } else if (out_of_time || (budget && elapsed_ms() >= *budget)) {
     result.status = SolveStatus::kTimeLimit;
     result.message = "time budget spent without reaching the tolerances";
   }
 }
 
-SolveResult Solver::solve(const Objective& objective, const Eigen::VectorXd& seed,
-                          const SolverOptions& options) const {
+SolveResult Solver::solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                          const SolverOptions& options, const SearchHooks& hooks) const {
   auto ws = make_workspace(objective.robot());
   SolveResult result;
-  solve(objective, seed, options, *ws, result);
+  solve(objective, seed, options, hooks, *ws, result);
   return result;
+}
+
+std::string consistency_limits_problem(const Robot& robot, const Eigen::VectorXd& limits) {
+  if (limits.size() == 0) return {};
+  if (limits.size() != robot.dof()) {
+    return "consistency limits: " + std::to_string(limits.size()) + " values for a robot of " +
+           std::to_string(robot.dof()) + " joints";
+  }
+  for (Eigen::Index i = 0; i < limits.size(); ++i) {
+    if (!(limits[i] >= 0.0)) {
+      return "consistency limit " + std::to_string(i + 1) + " (joint '" +
+             robot.joint(static_cast<int>(i)).name + "'): " + std::to_string(limits[i]) +
+             " is not a value >= 0 (inf: free)";
+    }
+  }
+  return {};
 }
 
 }  // namespace screwik

@@ -52,9 +52,10 @@ bool is_jump(const Robot& robot, const Eigen::VectorXd& from, const Eigen::Vecto
 class Tracker {
  public:
   Tracker(const Robot& robot, const Solver& solver, const SolverOptions& options,
-          const TrackingOptions& tracking)
+          const TrackingOptions& tracking, const SearchHooks& hooks)
       : robot_(robot),
         solver_(solver),
+        hooks_(hooks),
         once_(options),
         search_(options),
         tracking_(tracking),
@@ -77,7 +78,7 @@ class Tracker {
       return attempt.converged() &&
              !(continuing && is_jump(robot_, previous, attempt.q, tracking_.jump_rad));
     };
-    solver_.solve(objective, previous, once_, *workspace_, result);
+    solver_.solve(objective, previous, once_, hooks_, *workspace_, result);
     if (result.status == SolveStatus::kInvalidInput || accepted(result)) {
       return TrackingPhase::kWarmStart;
     }
@@ -98,7 +99,7 @@ class Tracker {
         if (joint.has_limits) value = std::clamp(value, joint.lower, joint.upper);
         near_seed_[j] = value;
       }
-      solver_.solve(objective, near_seed_, once_, *workspace_, attempt_);
+      solver_.solve(objective, near_seed_, once_, hooks_, *workspace_, attempt_);
       iterations += attempt_.iterations;
       elapsed_us += attempt_.elapsed_us;
       if (accepted(attempt_)) {
@@ -107,7 +108,7 @@ class Tracker {
       }
     }
     if (search_.max_restarts <= 0) return total(TrackingPhase::kWarmStart);
-    solver_.solve(objective, previous, search_, *workspace_, attempt_);
+    solver_.solve(objective, previous, search_, hooks_, *workspace_, attempt_);
     iterations += attempt_.iterations;
     elapsed_us += attempt_.elapsed_us;
     accepted(attempt_);
@@ -124,6 +125,7 @@ class Tracker {
  private:
   const Robot& robot_;
   const Solver& solver_;
+  const SearchHooks& hooks_;
   SolverOptions once_, search_;
   TrackingOptions tracking_;
   std::unique_ptr<Solver::Workspace> workspace_;
@@ -148,7 +150,8 @@ const char* to_string(TrackingPhase phase) {
 
 Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& path,
                             const Solver& solver, const SolverOptions& options,
-                            const Eigen::VectorXd& seed, const TrackingOptions& tracking) {
+                            const Eigen::VectorXd& seed, const TrackingOptions& tracking,
+                            const SearchHooks& hooks) {
   if (path.size() < 2) {
     throw InputError("a trajectory needs at least two poses, got " + std::to_string(path.size()));
   }
@@ -174,7 +177,7 @@ Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& pa
   }
   Trajectory trajectory;
   trajectory.points.reserve(path.size());
-  Tracker tracker(robot, solver, options, tracking);
+  Tracker tracker(robot, solver, options, tracking, hooks);
   Workspace fk(robot);
   SolveResult result;
   Eigen::VectorXd converged = seed;  // the last converged solution (the seed before any)

@@ -155,12 +155,14 @@ TEST(Batch, AStopLeavesTheRemainingTargetsUnsolvedAndSaysSo) {
   EXPECT_TRUE(summary.stopped);
   EXPECT_GE(summary.solved, 10u);
   EXPECT_LE(summary.solved, 12u);  // at most one target in flight per thread
+  // Never started ("not solved"), or ended by the stop while in flight: status stopped.
   std::size_t unsolved = 0;
   for (const SolveResult& result : results) {
     if (result.message.find("not solved: the batch was stopped") != std::string::npos) {
-      EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
-      ++unsolved;
+      EXPECT_EQ(result.status, SolveStatus::kStopped);
+      EXPECT_TRUE(result.q.hasNaN());
     }
+    unsolved += result.status == SolveStatus::kStopped;
   }
   EXPECT_EQ(unsolved, targets.size() - summary.solved);
 }

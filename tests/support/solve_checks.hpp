@@ -2,9 +2,12 @@
 // backend's claim, against the standard tolerance of docs/benchmark.md.
 #pragma once
 
+#include <limits>
+
 #include "screwik/backend.hpp"
 #include "screwik/pose_error.hpp"
 #include "screwik/product_of_exponentials.hpp"
+#include "screwik/solver.hpp"
 
 namespace screwik::test {
 
@@ -30,6 +33,15 @@ inline bool reaches_pose(const Objective& objective, const SolveResult& result,
 inline bool reaches(const Objective& objective, const SolveResult& result,
                     const RunOptions& options) {
   return objective.robot().within_limits(result.q) && reaches_pose(objective, result, options);
+}
+
+// A Solver's search bounded by `restarts` alone (no time budget): reproducible.
+inline SolverOptions search_options(Selection select, int restarts) {
+  SolverOptions options;
+  options.select = select;
+  options.time_budget_ms = std::numeric_limits<double>::infinity();
+  options.max_restarts = restarts;
+  return options;
 }
 
 }  // namespace screwik::test

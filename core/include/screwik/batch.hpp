@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "screwik/robot.hpp"
+#include "screwik/search.hpp"
 #include "screwik/solve_result.hpp"
 #include "screwik/solver.hpp"
 #include "screwik/target.hpp"
@@ -28,7 +29,8 @@ namespace screwik {
 using BatchProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 struct BatchControl {
-  // Once stop is requested, no further target is started; the targets already started finish.
+  // Once stop is requested, no further target is started, and the solves in progress end as a
+  // search does when its SearchHooks::stop is requested (it is passed to each solve as its stop).
   std::stop_token stop;
   BatchProgress progress;
 };
@@ -53,13 +55,17 @@ class BatchSolver {
   int threads() const { return static_cast<int>(workspaces_.size()); }
 
   // results[i] is the result of targets[i] (its goal, Target::goal_to_reach), from its seed or,
-  // without one, from the robot's nominal configuration. A target whose pose is not a rigid transform, or whose seed has the
-  // wrong length or is not finite, gets kInvalidInput, NaN q and errors, and a message naming it;
-  // so does a target left unsolved by a stop ("not solved: the batch was stopped"). One thread runs
-  // on the calling thread; the others are started for the batch and joined before it returns.
-  // `results` is resized to targets.size().
+  // without one, from the robot's nominal configuration. A target whose pose is not a rigid
+  // transform, or whose seed has the wrong length or is not finite, gets kInvalidInput, NaN q and
+  // errors, and a message naming it. A target that the stop ended gets kStopped, as Solver::solve
+  // says, and one it left unsolved kStopped with NaN q and errors ("not solved: the batch was
+  // stopped"); neither counts as solved. Each target is solved with `hooks` (their stop replaced by
+  // control.stop, when that can be requested), called from every thread of the batch: they must be
+  // thread-safe. One thread runs on the calling thread; the others are started for the batch and
+  // joined before it returns. `results` is resized to targets.size().
   BatchSummary solve(const std::vector<Target>& targets, const SolverOptions& options,
-                     std::vector<SolveResult>& results, const BatchControl& control = {});
+                     std::vector<SolveResult>& results, const BatchControl& control = {},
+                     const SearchHooks& hooks = {});
 
  private:
   const Solver& solver_;
@@ -73,6 +79,7 @@ class BatchSolver {
 std::vector<SolveResult> solve_batch(const Solver& solver, const Robot& robot,
                                      const std::vector<Target>& targets,
                                      const SolverOptions& options, int threads,
-                                     const BatchControl& control = {});
+                                     const BatchControl& control = {},
+                                     const SearchHooks& hooks = {});
 
 }  // namespace screwik

@@ -18,13 +18,16 @@ enum class Selection {
   kClosest,         // the one nearest the seed by solution_distance (joint_configuration.hpp)
   kManipulability,  // the largest √det(JJᵀ) of the scaled body Jacobian
   kCondition,       // the largest σ_min/σ_max of the scaled body Jacobian
+  kCustom,          // the least SearchHooks::cost (search.hpp); reported, never chosen by name
 };
 
-// "first", "closest", "manipulability", "condition".
+// "first", "closest", "manipulability", "condition", "custom".
 const char* to_string(Selection selection);
-// The selection of that name; nullopt for any other text.
+// The selection of that name, one a caller can choose (not "custom", which a cost hook makes);
+// nullopt for any other text.
 std::optional<Selection> parse_selection(std::string_view name);
-// Every selection's name, in the order of the enum (for option checks and error messages).
+// The name of every selection a caller can choose, in the order of the enum (for option checks
+// and error messages).
 std::vector<std::string> selection_names();
 
 // Measures of the body Jacobian at the tool with its linear rows divided by L

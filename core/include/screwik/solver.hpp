@@ -8,6 +8,10 @@
 // Every other criterion searches — restarts go on after a solution converges, until the time
 // budget or the restart bound, whichever comes first — and returns the best of the distinct
 // solutions seen; so does solve_all, which returns them all.
+//
+// A caller can hook into the search (SearchHooks, search.hpp): refuse candidates, rank solutions
+// by its own cost, receive each solution as it is found, and stop the search from another thread.
+// The hook-free overloads are that same search with no hooks.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +23,7 @@
 
 #include "screwik/backend.hpp"
 #include "screwik/posture.hpp"
+#include "screwik/search.hpp"
 #include "screwik/selection.hpp"
 #include "screwik/workspace.hpp"
 
@@ -61,13 +66,25 @@ struct SolverOptions {
   // screwik's FK) and the cost went down. Every goal kind takes it; the projection keeps the whole
   // pose, so for a goal that leaves components free it explores only part of the freedom.
   PostureOptions posture;
+  // MoveIt's consistency limits: empty for none, else one bound per joint (≥ 0, infinity: free)
+  // on |q − seed| around the caller's seed, in radians (model length units for prismatic joints).
+  // Restart seeds are drawn within them, and a converged candidate outside them is refused
+  // (counted in SolveResult::rejected_by_limits). A joint that spans a full turn is first moved by
+  // whole turns to the value nearest the seed (nearest_turn; continuous joints are compared
+  // modulo 2π), so the returned q is within them.
+  Eigen::VectorXd consistency_limits;
 
   // The options of each backend run, without a time budget (the Solver gives each run what is
   // left of time_budget_ms).
   RunOptions run_options() const {
-    return {tol_rot, tol_pos, max_iterations, std::nullopt, lambda, record_trace};
+    return {tol_rot, tol_pos, max_iterations, std::nullopt, lambda, record_trace, {}};
   }
 };
+
+// Why `limits` cannot be a robot's consistency limits (SolverOptions::consistency_limits: empty,
+// or robot.dof() values ≥ 0, infinity allowed), naming the joint and the value; empty when they
+// can. The Solver, the CLI and Python all check with this.
+std::string consistency_limits_problem(const Robot& robot, const Eigen::VectorXd& limits);
 
 class Solver {
  public:
@@ -109,25 +126,45 @@ class Solver {
   // never an exception. With a posture, the converged result is then improved as
   // SolverOptions::posture says, within what is left of the time budget; `posture_steps` counts
   // the steps kept.
-  void solve(const Objective& objective, const Eigen::VectorXd& seed, const SolverOptions& options,
-             Workspace& workspace, SolveResult& result) const;
-  SolveResult solve(const Objective& objective, const Eigen::VectorXd& seed,
-                    const SolverOptions& options = {}) const;
+  //
+  // With hooks (search.hpp), only candidates within options.consistency_limits that `accept`
+  // takes are solutions (and posture steps); with none, the status is kRejected and
+  // rejected_by_accept / rejected_by_limits count the refusals. A `cost` replaces options.select
+  // (selected_by kCustom); `on_solution` sees each distinct solution and may end the search; a stop
+  // requested on `stop` ends the search with kStopped. An exception from a hook propagates.
+  // Allocates nothing after the workspace's first solve, beyond what the hooks themselves do.
+  void solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+             const SolverOptions& options, const SearchHooks& hooks, Workspace& workspace,
+             SolveResult& result) const;
+  void solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+             const SolverOptions& options, Workspace& workspace, SolveResult& result) const;
+  SolveResult solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                    const SolverOptions& options = {}, const SearchHooks& hooks = {}) const;
 
   // Searches as a selection other than first does, whatever options.select is; every distinct
   // converged solution found is then workspace.found_solutions(), and `result` the one
   // options.select picks, as solve would return it. Allocates only when the workspace's list of
-  // solutions grows.
-  void solve_all(const Objective& objective, const Eigen::VectorXd& seed,
+  // solutions grows. With hooks, as solve: only accepted solutions within the consistency limits
+  // are listed.
+  void solve_all(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                 const SolverOptions& options, const SearchHooks& hooks, Workspace& workspace,
+                 SolveResult& result) const;
+  void solve_all(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
                  const SolverOptions& options, Workspace& workspace, SolveResult& result) const;
-  std::vector<Solution> solve_all(const Objective& objective, const Eigen::VectorXd& seed,
-                                  const SolverOptions& options = {}) const;
+  std::vector<Solution> solve_all(const Objective& objective,
+                                  const Eigen::Ref<const Eigen::VectorXd>& seed,
+                                  const SolverOptions& options = {},
+                                  const SearchHooks& hooks = {}) const;
 
  private:
-  void search(const Objective& objective, const Eigen::VectorXd& seed, const SolverOptions& options,
-              bool search_all, Workspace& workspace, SolveResult& result) const;
-  void improve_posture(const Objective& objective, const SolverOptions& options,
-                       Workspace& workspace, SolveResult& result) const;
+  // The one search behind solve and solve_all (search_all: go on after a solution converges,
+  // whatever options.select is).
+  void search(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+              const SolverOptions& options, const SearchHooks& hooks, bool search_all,
+              Workspace& workspace, SolveResult& result) const;
+  void improve_posture(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                       const SolverOptions& options, const SearchHooks& hooks, Workspace& workspace,
+                       SolveResult& result) const;
 
   std::vector<std::shared_ptr<const Backend>> chain_;
 };

@@ -76,9 +76,12 @@ struct TrackingOptions {
 // (−π, π]. Velocities are central differences (one-sided at the ends) and accelerations second
 // differences on the path's own (possibly non-uniform) times. Throws InputError for a path of
 // fewer than two poses, with times that do not increase, a seed of the wrong size, a jump_rad that
-// is not positive or negative near restarts or radius.
+// is not positive or negative near restarts or radius. Every attempt is a Solver::solve with
+// `hooks` (search.hpp), so a point's solution has passed `accept` and options.consistency_limits
+// (around that attempt's seed); a point where every attempt was refused is not converged.
 Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& path,
                             const Solver& solver, const SolverOptions& options,
-                            const Eigen::VectorXd& seed, const TrackingOptions& tracking);
+                            const Eigen::VectorXd& seed, const TrackingOptions& tracking,
+                            const SearchHooks& hooks = {});
 
 }  // namespace screwik

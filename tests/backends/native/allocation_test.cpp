@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <random>
+#include <stop_token>
 
 #include "screwik/backends/native.hpp"
 #include "screwik/model_file.hpp"
@@ -14,6 +15,16 @@
 
 namespace screwik {
 namespace {
+
+// `count` reachable targets: FK of random configurations.
+std::vector<Objective> random_objectives(const Robot& robot, int count, std::mt19937_64& rng) {
+  std::vector<Objective> objectives;
+  for (int k = 0; k < count; ++k) {
+    objectives.emplace_back(robot,
+                            forward_kinematics(robot, test::random_configuration(robot, rng)));
+  }
+  return objectives;
+}
 
 TEST(NativeAllocation, SolvesAllocateNothingAfterWarmUp) {
   BackendRegistry registry;
@@ -54,11 +65,7 @@ TEST(NativeAllocation, SolverWithRestartsAllocatesNothingAfterWarmUp) {
   std::mt19937_64 rng(2);
   for (const std::string robot_name : {"ur5", "wam7r"}) {
     const Robot robot = builtin_robot(robot_name);
-    std::vector<Objective> objectives;
-    for (int k = 0; k < 20; ++k) {
-      objectives.emplace_back(robot,
-                              forward_kinematics(robot, test::random_configuration(robot, rng)));
-    }
+    const std::vector<Objective> objectives = random_objectives(robot, 20, rng);
     const Eigen::VectorXd seed = robot.nominal_configuration();
     const auto ws = solver.make_workspace(robot);
     SolverOptions options;
@@ -88,11 +95,7 @@ TEST(NativeAllocation, SearchesAllocateNothingAfterWarmUp) {
   std::mt19937_64 rng(3);
   for (const std::string robot_name : {"ur5", "wam7r"}) {
     const Robot robot = builtin_robot(robot_name);
-    std::vector<Objective> objectives;
-    for (int k = 0; k < 5; ++k) {
-      objectives.emplace_back(robot,
-                              forward_kinematics(robot, test::random_configuration(robot, rng)));
-    }
+    const std::vector<Objective> objectives = random_objectives(robot, 5, rng);
     const Eigen::VectorXd seed = robot.nominal_configuration();
     const auto ws = solver.make_workspace(robot);
     SolverOptions options;
@@ -113,6 +116,48 @@ TEST(NativeAllocation, SearchesAllocateNothingAfterWarmUp) {
     EXPECT_EQ(test::allocations_during(search_every_way), 0) << robot_name;
     EXPECT_GT(result.solutions_seen, 1) << "no search happened: the test shows less";
   }
+}
+
+// With C++ hooks (accept, cost, on_solution, a stop token that can be requested, and consistency
+// limits) a search allocates nothing beyond what the std::function objects hold, which are made
+// before counting: the hooks see the candidates in the workspace's own storage.
+TEST(NativeAllocation, SearchesWithHooksAllocateNothingAfterWarmUp) {
+  BackendRegistry registry;
+  register_native_backends(registry);
+  const Solver solver({registry.make("lm")});
+  std::mt19937_64 rng(5);
+  const Robot robot = builtin_robot("ur5");
+  const std::vector<Objective> objectives = random_objectives(robot, 5, rng);
+  const Eigen::VectorXd seed = robot.nominal_configuration();
+  const auto ws = solver.make_workspace(robot);
+  int calls = 0, seen = 0;
+  std::stop_source never;
+  SearchHooks hooks;
+  hooks.accept = [&](const Eigen::Ref<const Eigen::VectorXd>& q) {
+    return q.allFinite() && ++calls % 3 != 0;  // refuses every third candidate
+  };
+  hooks.cost = [](const Eigen::Ref<const Eigen::VectorXd>& q) { return q.squaredNorm(); };
+  hooks.on_solution = [&](const Solution&) { return ++seen > 0; };
+  hooks.stop = never.get_token();
+  SolverOptions options;
+  options.max_restarts = 40;
+  options.time_budget_ms = std::numeric_limits<double>::infinity();
+  options.consistency_limits = Eigen::VectorXd::Constant(robot.dof(), 3.0);
+  options.consistency_limits[0] = std::numeric_limits<double>::infinity();
+  SearchHooks accept_only;
+  accept_only.accept = hooks.accept;
+  SolveResult result;
+  const auto search_with_hooks = [&] {
+    for (const Objective& objective : objectives) {
+      solver.solve(objective, seed, options, hooks, *ws, result);
+      solver.solve(objective, seed, options, accept_only, *ws, result);
+      solver.solve_all(objective, seed, options, hooks, *ws, result);
+    }
+  };
+  search_with_hooks();
+  EXPECT_EQ(test::allocations_during(search_with_hooks), 0);
+  EXPECT_GT(seen, 0) << "no solution reached the hooks: the test shows less";
+  EXPECT_GT(result.rejected_by_accept + result.rejected_by_limits, 0);
 }
 
 }  // namespace

@@ -24,22 +24,15 @@
 #include "screwik/registry.hpp"
 #include "screwik/solver.hpp"
 #include "support/random_robots.hpp"
+#include "support/solve_checks.hpp"
 #include "support/ur_analytic_ik.hpp"
 
 namespace screwik {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kNoBudget = std::numeric_limits<double>::infinity();
 
-// A search bounded by `restarts` alone.
-SolverOptions search_options(Selection select, int restarts) {
-  SolverOptions options;
-  options.select = select;
-  options.time_budget_ms = kNoBudget;
-  options.max_restarts = restarts;
-  return options;
-}
+using test::search_options;
 
 // The measures by brute force: the body Jacobian column by column, vee(T⁻¹ ∂T/∂θ_i) by central
 // differences, linear rows divided by L, then an SVD.
