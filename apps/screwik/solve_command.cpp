@@ -36,6 +36,7 @@ struct SolveCommandOptions {
   std::string axis;
   std::string direction;
   std::string seed;
+  std::string consistency_limits;
   std::string backend = default_solver_chain();
   std::string output;
   bool trace = false;
@@ -70,7 +71,9 @@ json result_to_json(const SolveResult& result, GoalKind goal, bool with_trace) {
               {"message", result.message},
               {"selected_by", to_string(result.selected_by)},
               {"solutions_seen", result.solutions_seen},
-              {"posture_steps", result.posture_steps}};
+              {"posture_steps", result.posture_steps},
+              {"rejected_by_accept", result.rejected_by_accept},
+              {"rejected_by_limits", result.rejected_by_limits}};
   out["goal"] = to_string(goal);
   if (with_trace) {
     json trace = json::array();
@@ -109,6 +112,11 @@ void print_readable(const Robot& robot, const std::string& solver, GoalKind goal
               to_string(result.selected_by), result.solutions_seen);
   if (result.posture_steps > 0) {
     std::printf("  posture: %d null-space step(s) kept\n", result.posture_steps);
+  }
+  if (result.rejected_by_limits > 0 || result.rejected_by_accept > 0) {
+    std::printf(
+        "  refused: %d converged candidate(s) outside the consistency limits, %d by accept\n",
+        result.rejected_by_limits, result.rejected_by_accept);
   }
   std::printf("  Err_R = %.3g (an angle of %.3g rad), Err_P = %.3g %s\n", result.err_rot,
               goal_angle(goal, result.err_rot), result.err_pos, unit.c_str());
@@ -261,6 +269,15 @@ int run_solve(const SolveCommandOptions& options) {
   SolverOptions solver_options = options.solver.options(SolverOptions{}.tol_rot, std::nullopt);
   solver_options.record_trace = options.trace;
   solver_options.posture = options.posture.options(robot);
+  if (!options.consistency_limits.empty()) {
+    const std::vector<double> limits = parse_number_list(
+        options.consistency_limits, "--consistency-limits", Infinities::kAccepted);
+    solver_options.consistency_limits =
+        Eigen::Map<const Eigen::VectorXd>(limits.data(), static_cast<Eigen::Index>(limits.size()));
+    const std::string problem =
+        consistency_limits_problem(robot, solver_options.consistency_limits);
+    if (!problem.empty()) throw InputError("--consistency-limits: " + problem);
+  }
   const Solver solver =
       make_checked_solver(options.backend, robot, options.solver.backend_settings());
 
@@ -351,6 +368,10 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   command->add_option("--seed", options->seed,
                       "with --pose: the initial guess \"q1 ... qn\" (default: mid-limits, 0 for "
                       "continuous joints)");
+  command->add_option("--consistency-limits", options->consistency_limits,
+                      "bounds \"c1 ... cn\" >= 0 on |q - seed| per joint (rad, model units for "
+                      "prismatic joints; inf: free): restarts are drawn within them and solutions "
+                      "outside them refused (status rejected when all are)");
   command
       ->add_option("--backend", options->backend,
                    "a backend or a fallback chain a+b+c (see `screwik backends`)")
@@ -370,8 +391,8 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       std::to_string(SolverOptions{}.max_restarts) +
       " restarts, no time budget (--select other than first and --all: " +
       std::to_string(static_cast<int>(kDefaultSearchBudgetMs)) +
-      " ms). Exit status 3 when --pose is not reached; with --targets 0 even when a target is "
-      "not reached: each result has its status.");
+      " ms). Exit status 3 when --pose is not reached (status time_limit, stopped, rejected, …); "
+      "with --targets 0 even when a target is not reached: each result has its status.");
   command->callback([options, &exit_code] { exit_code = run_solve(*options); });
 }
 

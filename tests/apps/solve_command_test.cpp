@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -26,6 +28,15 @@ json pose_json(const Eigen::Matrix4d& pose) {
   json rows = json::array();
   for (int r = 0; r < 4; ++r) rows.push_back({pose(r, 0), pose(r, 1), pose(r, 2), pose(r, 3)});
   return rows;
+}
+
+// The --pose argument "x y z qw qx qy qz" of a pose, to full precision.
+std::string pose_argument(const Eigen::Matrix4d& target) {
+  const Eigen::Quaterniond rotation(Eigen::Matrix3d(target.topLeftCorner<3, 3>()));
+  char pose[256];
+  std::snprintf(pose, sizeof pose, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g", target(0, 3),
+                target(1, 3), target(2, 3), rotation.w(), rotation.x(), rotation.y(), rotation.z());
+  return pose;
 }
 
 Eigen::VectorXd vector_from(const json& values) {
@@ -243,10 +254,7 @@ TEST_F(SolveCommand, UnreachableTargetStillGetsItsBestPoseAndStatus) {
 TEST_F(SolveCommand, PoseFormPrintsAReadableAnswerThatReachesThePose) {
   const Eigen::VectorXd goal = (Eigen::VectorXd(6) << -0.4, 0.7, 0.9, -1.2, 0.5, 0.3).finished();
   const Eigen::Matrix4d target = forward_kinematics(robot_, goal);
-  const Eigen::Quaterniond rotation(Eigen::Matrix3d(target.topLeftCorner<3, 3>()));
-  char pose[256];
-  std::snprintf(pose, sizeof pose, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g", target(0, 3),
-                target(1, 3), target(2, 3), rotation.w(), rotation.x(), rotation.y(), rotation.z());
+  const std::string pose = pose_argument(target);
   const ProcessResult run = run_screwik({"solve", "--robot", "ur5", "--pose", pose, "--backend",
                                          "niccd", "--seed", "-0.3 0.6 1.0 -1.1 0.4 0.2"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -405,6 +413,63 @@ TEST_F(SolveCommand, NonFiniteOrNegativeNumbersAreRejectedNamingTheFlag) {
     const ProcessResult run = run_screwik(arguments);
     EXPECT_EQ(run.exit_code, 2) << flag << " " << value;
     EXPECT_NE(run.err.find(flag), std::string::npos) << run.err;
+  }
+}
+
+// --consistency-limits: every converged answer is within the bounds of its seed (the builtin
+// UR5's joints are continuous: compared modulo 2π), and the refusals are in the results.
+TEST_F(SolveCommand, ConsistencyLimitsHoldForEveryTargetAndTheRefusalsAreReported) {
+  std::vector<Eigen::Matrix4d> poses;
+  const json document = reachable_targets(8, poses);
+  const ProcessResult run =
+      solve_file(document, {"--consistency-limits", "0.5 0.5 0.5 0.5 0.5 inf"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json doc = json::parse(run.out);
+  const json& results = doc.at("results");
+  ASSERT_EQ(results.size(), poses.size());
+  int converged = 0;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const json& r = results[k];
+    EXPECT_TRUE(r.contains("rejected_by_accept") && r.contains("rejected_by_limits"));
+    if (r.at("status") != "converged") {
+      EXPECT_EQ(r.at("status"), "rejected") << r.dump();
+      continue;
+    }
+    ++converged;
+    expect_reaches(r, poses[k]);
+    const json& target = document.at("targets")[k];
+    const Eigen::VectorXd seed =
+        target.contains("seed") ? vector_from(target.at("seed")) : robot_.nominal_configuration();
+    const Eigen::VectorXd q = vector_from(r.at("q"));
+    for (int j = 0; j < 5; ++j) {
+      EXPECT_LE(std::abs(std::remainder(q[j] - seed[j], 2 * std::numbers::pi)), 0.5)
+          << "target " << k << ", joint " << j + 1;
+    }
+  }
+  // The four seeded targets have a solution within the limits; niccd, whose coordinate steps can
+  // leave for another branch, reaches three of them on these targets.
+  EXPECT_GE(converged, 3) << "the seeded targets are within the limits of their seeds";
+}
+
+// A pose whose every solution lies outside the limits is not reached: "rejected", exit status 3.
+TEST_F(SolveCommand, APoseEveryCandidateOfWhichIsRefusedExitsWithThreeAsRejected) {
+  const Eigen::VectorXd goal = (Eigen::VectorXd(6) << -0.4, 0.7, 0.9, -1.2, 0.5, 0.3).finished();
+  const Eigen::Matrix4d target = forward_kinematics(robot_, goal);
+  const std::string pose = pose_argument(target);
+  const ProcessResult run =
+      run_screwik({"solve", "--robot", "ur5", "--pose", pose, "--max-restarts", "5", "--seed",
+                   "1 1 1 1 1 1", "--consistency-limits", "0 0 0 0 0 0"});
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_NE(run.out.find("rejected"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("outside the consistency limits"), std::string::npos) << run.out;
+}
+
+TEST_F(SolveCommand, BadConsistencyLimitsAreInputErrorsNamingTheFlag) {
+  for (const char* limits : {"1 2", "1 1 1 -1 1 1", "1 1 1 nan 1 1", "a b c d e f"}) {
+    const ProcessResult run = run_screwik({"solve", "--robot", "ur5", "--pose",
+                                           "400 100 300 1 0 0 0", "--consistency-limits", limits});
+    EXPECT_EQ(run.exit_code, 1) << limits;  // an input error
+    EXPECT_NE(run.err.find("--consistency-limits"), std::string::npos) << run.err;
   }
 }
 
