@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -10,6 +13,7 @@
 #include <stop_token>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "bindings.hpp"
@@ -21,6 +25,7 @@
 #include "screwik/pose_error.hpp"
 #include "screwik/posture.hpp"
 #include "screwik/registry.hpp"
+#include "screwik/search.hpp"
 #include "screwik/selection.hpp"
 #include "screwik/trajectory.hpp"
 
@@ -41,6 +46,7 @@ struct Result {
   int restart = 0, restarts = 0;
   std::string selected_by;
   int solutions_seen = 0, posture_steps = 0;
+  int rejected_by_accept = 0, rejected_by_limits = 0;
   std::string message;
 };
 
@@ -75,6 +81,48 @@ auto named(const py::handle& value, const std::string& key, Parse parse,
                           std::string(py::repr(value)));
   }
   return *parsed;
+}
+
+// Consistency limits (SolverOptions::consistency_limits): dof values >= 0, inf allowed; ValueError
+// with the library's message otherwise.
+Eigen::VectorXd consistency_limits(const Robot& robot, const py::handle& value) {
+  const DoubleArray array = as_double_array(value, "consistency_limits");
+  if (array.ndim() != 1) {
+    throw py::value_error("consistency_limits must be a 1-D array of " +
+                          std::to_string(robot.dof()) + " values, got shape " + shape_text(array));
+  }
+  const Eigen::VectorXd limits =
+      Eigen::Map<const Eigen::VectorXd>(array.data(), static_cast<Eigen::Index>(array.shape(0)));
+  if (const std::string problem = consistency_limits_problem(robot, limits); !problem.empty()) {
+    throw py::value_error(problem);
+  }
+  return limits;
+}
+
+// Python callables as hooks: called with the GIL held (the search runs without it), q as a new
+// array; an exception propagates out of the search. The hooks hold the callables by handle (they
+// are copied without the GIL, in a batch), so the callables must outlive them: the caller's
+// arguments do.
+SearchHooks python_hooks(const py::handle& accept, const py::handle& cost) {
+  for (const auto& [f, name] : {std::pair{accept, "accept"}, std::pair{cost, "cost"}}) {
+    if (!f.is_none() && !PyCallable_Check(f.ptr())) {
+      throw py::value_error(std::string(name) + " must be callable as " + name + "(q), or None");
+    }
+  }
+  SearchHooks hooks;
+  if (!accept.is_none()) {
+    hooks.accept = [accept](const Eigen::Ref<const Eigen::VectorXd>& q) {
+      py::gil_scoped_acquire acquire;
+      return py::cast<bool>(py::bool_(accept(to_numpy(Eigen::VectorXd(q)))));
+    };
+  }
+  if (!cost.is_none()) {
+    hooks.cost = [cost](const Eigen::Ref<const Eigen::VectorXd>& q) {
+      py::gil_scoped_acquire acquire;
+      return py::cast<double>(cost(to_numpy(Eigen::VectorXd(q))));
+    };
+  }
+  return hooks;
 }
 
 // The SolverOptions fields a Python Solver for `robot` takes as keywords (`lambda_`: `lambda` is
@@ -142,6 +190,8 @@ SolverOptions solver_options(const Robot& robot, const py::kwargs& kwargs,
       if (!unset) options.posture.weights = joint_vector(robot, value, key);
     } else if (key == "max_posture_steps") {
       options.posture.max_steps = static_cast<int>(integer(value, key, 0));
+    } else if (key == "consistency_limits") {
+      if (!unset) options.consistency_limits = consistency_limits(robot, value);
     } else if (key == "settings") {
       if (unset) continue;
       if (!py::isinstance<py::dict>(value)) {
@@ -155,7 +205,7 @@ SolverOptions solver_options(const Robot& robot, const py::kwargs& kwargs,
       throw py::value_error("Solver has no option '" + key +
                             "' (known: tol_rot, tol_pos, max_iterations, time_budget_ms, "
                             "max_restarts, random_seed, lambda_, select, posture, preferred, "
-                            "posture_weights, max_posture_steps, settings)");
+                            "posture_weights, max_posture_steps, consistency_limits, settings)");
     }
   }
   if (const std::string problem = posture_problem(robot, options.posture); !problem.empty()) {
@@ -163,6 +213,90 @@ SolverOptions solver_options(const Robot& robot, const py::kwargs& kwargs,
   }
   return options;
 }
+
+// What Solver.solutions() returns: the search of solve_all on a worker thread without the GIL,
+// each accepted solution queued for the Python iterator. Closing or deleting the iterator requests
+// stop and waits for the worker. Refers to the Solver (kept alive by the binding).
+class SolutionStream {
+ public:
+  SolutionStream(const Solver& solver, RobotPtr robot, const Goal& goal, Eigen::VectorXd seed,
+                 SolverOptions options, py::object accept, std::optional<long> max_solutions)
+      : robot_(std::move(robot)),
+        objective_(*robot_, goal),
+        seed_(std::move(seed)),
+        options_(std::move(options)),
+        accept_(std::move(accept)),
+        max_solutions_(max_solutions),
+        hooks_(python_hooks(accept_, py::none())),
+        workspace_(solver.make_workspace(*robot_)) {
+    hooks_.stop = stop_.get_token();
+    hooks_.on_solution = [this](const Solution& solution) {
+      const std::lock_guard lock(mutex_);
+      queue_.push_back(solution.q);
+      ++found_;
+      ready_.notify_one();
+      return !max_solutions_ || found_ < *max_solutions_;
+    };
+    worker_ = std::thread([this, &solver] {
+      try {
+        solver.solve_all(objective_, seed_, options_, hooks_, *workspace_, result_);
+      } catch (...) {
+        error_ = std::current_exception();
+      }
+      const std::lock_guard lock(mutex_);
+      done_ = true;
+      ready_.notify_one();
+    });
+  }
+  SolutionStream(const SolutionStream&) = delete;
+  SolutionStream& operator=(const SolutionStream&) = delete;
+  ~SolutionStream() { close(); }
+
+  // The next solution; StopIteration once the search has ended and every solution was taken; the
+  // exception of a hook, once the solutions before it were taken.
+  py::array_t<double> next() {
+    std::optional<Eigen::VectorXd> q;
+    {
+      py::gil_scoped_release release;
+      std::unique_lock lock(mutex_);
+      ready_.wait(lock, [&] { return !queue_.empty() || done_; });
+      if (!queue_.empty()) {
+        q = std::move(queue_.front());
+        queue_.pop_front();
+      }
+    }
+    if (q) return to_numpy(*q);
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    throw py::stop_iteration();
+  }
+
+  // Requests stop and waits for the worker (which may need the GIL for accept).
+  void close() {
+    if (!worker_.joinable()) return;
+    py::gil_scoped_release release;
+    stop_.request_stop();
+    worker_.join();
+  }
+
+ private:
+  RobotPtr robot_;
+  Objective objective_;
+  Eigen::VectorXd seed_;
+  SolverOptions options_;
+  py::object accept_;
+  std::optional<long> max_solutions_;
+  SearchHooks hooks_;
+  std::unique_ptr<Solver::Workspace> workspace_;
+  SolveResult result_;
+  std::stop_source stop_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<Eigen::VectorXd> queue_;
+  long found_ = 0;
+  bool done_ = false;
+  std::exception_ptr error_;
+  std::thread worker_;  // last: started once everything it uses is made
+};
 
 class PySolver {
  public:
@@ -196,14 +330,18 @@ class PySolver {
     out["preferred"] = vector_or_none(options_.posture.preferred);
     out["posture_weights"] = vector_or_none(options_.posture.weights);
     out["max_posture_steps"] = options_.posture.max_steps;
+    out["consistency_limits"] = vector_or_none(options_.consistency_limits);
     return out;
   }
 
-  Result solve(const py::handle& target, const py::handle& seed) {
+  Result solve(const py::handle& target, const py::handle& seed, const py::handle& accept,
+               const py::handle& cost, const py::handle& limits) {
+    const SearchHooks hooks = python_hooks(accept, cost);
+    const SolverOptions options = call_options(limits);
     SolveResult result;
     run_solver(target, seed, result,
                [&](const Objective& objective, const Eigen::VectorXd& q0, Solver::Workspace& ws) {
-                 solver_.solve(objective, q0, options_, ws, result);
+                 solver_.solve(objective, q0, options, hooks, ws, result);
                });
     Result out;
     out.q = to_numpy(result.q);
@@ -220,16 +358,21 @@ class PySolver {
     out.selected_by = to_string(result.selected_by);
     out.solutions_seen = result.solutions_seen;
     out.posture_steps = result.posture_steps;
+    out.rejected_by_accept = result.rejected_by_accept;
+    out.rejected_by_limits = result.rejected_by_limits;
     out.message = result.message;
     return out;
   }
 
-  py::list solve_all(const py::handle& target, const py::handle& seed) {
+  py::list solve_all(const py::handle& target, const py::handle& seed, const py::handle& accept,
+                     const py::handle& limits) {
+    const SearchHooks hooks = python_hooks(accept, py::none());
+    const SolverOptions options = call_options(limits);
     SolveResult result;
     std::vector<Solution> solutions;
     run_solver(target, seed, result,
                [&](const Objective& objective, const Eigen::VectorXd& q0, Solver::Workspace& ws) {
-                 solver_.solve_all(objective, q0, options_, ws, result);
+                 solver_.solve_all(objective, q0, options, hooks, ws, result);
                  const std::span<const Solution> found = ws.found_solutions();
                  solutions.assign(found.begin(), found.end());
                });
@@ -239,7 +382,10 @@ class PySolver {
   }
 
   BatchResult solve_batch(const py::handle& targets, const py::handle& seeds,
-                          const py::handle& threads, const py::handle& progress) {
+                          const py::handle& threads, const py::handle& progress,
+                          const py::handle& accept, const py::handle& limits) {
+    const SearchHooks hooks = python_hooks(accept, py::none());
+    const SolverOptions options = call_options(limits);
     std::vector<Target> batch = batch_targets(targets);
     batch_seeds(seeds, batch);
     const int thread_count = threads.is_none() ? default_threads() : checked_threads(threads);
@@ -269,10 +415,32 @@ class PySolver {
     {
       py::gil_scoped_release release;
       BatchSolver solver(solver_, *robot_, thread_count);
-      summary = solver.solve(batch, options_, results, control);
+      summary = solver.solve(batch, options, results, control, hooks);
     }
     if (progress_error) throw std::move(*progress_error);
     return batch_result(results, summary);
+  }
+
+  std::unique_ptr<SolutionStream> solutions(const py::handle& target, const py::handle& seed,
+                                            const py::handle& accept,
+                                            const py::handle& max_solutions) {
+    std::optional<long> most;
+    if (!max_solutions.is_none()) {
+      if (!py::isinstance<py::int_>(max_solutions) || py::isinstance<py::bool_>(max_solutions) ||
+          max_solutions.cast<py::int_>() < py::int_(1)) {
+        throw py::value_error("max_solutions must be an integer of at least 1, or None");
+      }
+      most = max_solutions.cast<long>();
+    }
+    if (!accept.is_none() && !PyCallable_Check(accept.ptr())) {
+      throw py::value_error("accept must be callable as accept(q), or None");
+    }
+    const Goal goal = py::isinstance<Goal>(target) ? target.cast<Goal>()
+                                                   : Goal::pose(target_pose(target, "target"));
+    Eigen::VectorXd q0 =
+        seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
+    return std::make_unique<SolutionStream>(solver_, robot_, goal, std::move(q0), options_,
+                                            py::reinterpret_borrow<py::object>(accept), most);
   }
 
   TrajectoryResult solve_trajectory(const py::handle& times, const py::handle& poses,
@@ -306,6 +474,13 @@ class PySolver {
   }
 
  private:
+  // The Solver's options, with `limits` (unless None) replacing the consistency limits.
+  SolverOptions call_options(const py::handle& limits) const {
+    SolverOptions options = options_;
+    if (!limits.is_none()) options.consistency_limits = consistency_limits(*robot_, limits);
+    return options;
+  }
+
   // Runs `run(objective, q0, ws)`, which fills `result`, without the GIL for a target and seed as
   // solve() takes them, on a workspace of the pool. Bad input, and a result of invalid_input, are
   // ValueError.
@@ -320,7 +495,12 @@ class PySolver {
     {
       py::gil_scoped_release release;
       std::unique_ptr<Solver::Workspace> ws = take_workspace();
-      run(objective, q0, *ws);
+      try {
+        run(objective, q0, *ws);
+      } catch (...) {
+        give_back(std::move(ws));  // a hook's exception leaves the workspace usable
+        throw;
+      }
       give_back(std::move(ws));
     }
     if (result.status == SolveStatus::kInvalidInput) throw py::value_error(result.message);
@@ -571,6 +751,9 @@ Options (keywords; the defaults are the C++ library's SolverOptions):
                      "posture='preferred': per-joint weights >= 0; None: 1/range^2") +
          option_line("max_posture_steps=" + text_of(defaults.posture.max_steps),
                      "null-space steps tried at most") +
+         option_line("consistency_limits=None",
+                     "dof bounds >= 0 (inf: free) on |q - seed| per joint: restarts are drawn "
+                     "within them, solutions outside them refused") +
          option_line("settings=None",
                      "backend settings: {\"key\": value} for every backend of the chain, "
                      "{\"lm.key\": value} for one") +
@@ -585,7 +768,11 @@ void bind_solver(py::module_& m) {
   py::class_<Result>(m, "SolveResult", "What Solver.solve returns.")
       .def_readonly("q", &Result::q, "The joint values found (the best ones when not converged).")
       .def_readonly("status", &Result::status,
-                    "'converged', 'iteration_limit', 'time_limit' or 'local_minimum'.")
+                    "How the solve ended: 'converged'; 'iteration_limit', 'time_limit' or "
+                    "'local_minimum' (q is the best found); 'stopped' (a stop ended the search: "
+                    "solutions() closed); 'rejected' (candidates converged, but accept or the "
+                    "consistency limits refused them all); 'invalid_input' (raised as ValueError "
+                    "by solve(), a status only in solve_batch).")
       .def_readonly("converged", &Result::converged, "status == 'converged'.")
       .def_readonly("err_rot", &Result::err_rot, "Err_R of eq. 77 at q, by screwik's FK.")
       .def_property_readonly(
@@ -600,11 +787,16 @@ void bind_solver(py::module_& m) {
       .def_readonly("restart", &Result::restart, "The restart that produced q (0: from the seed).")
       .def_readonly("restarts", &Result::restarts, "How many restarts were made.")
       .def_readonly("selected_by", &Result::selected_by,
-                    "The Solver's select option that chose q ('first', 'closest', ...).")
+                    "The criterion that chose q: the select option ('first', 'closest', ...), or "
+                    "'custom' (a cost).")
       .def_readonly("solutions_seen", &Result::solutions_seen,
                     "Distinct converged solutions met (select='first': 1 or 0).")
       .def_readonly("posture_steps", &Result::posture_steps,
                     "The posture steps kept after the goal was met (the posture option).")
+      .def_readonly("rejected_by_accept", &Result::rejected_by_accept,
+                    "Converged candidates that accept refused.")
+      .def_readonly("rejected_by_limits", &Result::rejected_by_limits,
+                    "Converged candidates outside the consistency limits (refused before accept).")
       .def_readonly("message", &Result::message, "Why it did not converge, or ''.")
       .def("__repr__", [](const Result& r) {
         std::ostringstream out;
@@ -627,7 +819,7 @@ void bind_solver(py::module_& m) {
       .def_readonly("message", &BatchResult::message, "N messages ('' when converged).")
       .def_readonly("stopped", &BatchResult::stopped,
                     "True when progress returned False before every target was solved (the "
-                    "unsolved ones have status 'invalid_input', NaN q).")
+                    "unsolved ones have status 'stopped', NaN q).")
       .def("__len__", [](const BatchResult& r) { return r.status.size(); });
 
   py::class_<TrajectoryResult>(
@@ -677,30 +869,61 @@ void bind_solver(py::module_& m) {
         return out.str();
       });
 
+  py::class_<SolutionStream>(m, "Solutions",
+                             "What Solver.solutions returns: an iterator of solutions.")
+      .def("__iter__", [](py::object self) { return self; })
+      .def("__next__", &SolutionStream::next)
+      .def("close", &SolutionStream::close, "Stops the search and waits for it to end.");
+
   py::class_<PySolver>(m, "Solver", solver_doc().c_str())
       .def(py::init<RobotPtr, const std::string&, const py::kwargs&>(), py::arg("robot"),
            py::arg("chain") = default_solver_chain())
       .def_property_readonly("robot", &PySolver::robot, "The robot it solves for.")
       .def_property_readonly("name", &PySolver::name, "The chain, \"a+b+c\".")
       .def_property_readonly("options", &PySolver::options, "The options in force, as a dict.")
-      .def("solve", &PySolver::solve, py::arg("target"), py::arg("seed") = py::none(),
-           R"(solve(target, seed=None) -> SolveResult
+      .def(
+          "solve", &PySolver::solve, py::arg("target"), py::arg("seed") = py::none(),
+          py::arg("accept") = py::none(), py::arg("cost") = py::none(),
+          py::arg("consistency_limits") = py::none(),
+          R"(solve(target, seed=None, accept=None, cost=None, consistency_limits=None) -> SolveResult
 
 target: a 4x4 pose, 7 values (x, y, z, qw, qx, qy, qz: the order of `screwik solve --pose`), a
 (position, quaternion) pair, or a Goal; positions in the robot's length unit, the quaternion of
 norm 1. err_rot and err_pos are the goal's own measures (Goal.error).
 seed: dof joint values to start from; None: robot.nominal_configuration(). Releases the GIL.
+accept: None, or accept(q) -> bool, called on each converged candidate (a collision check, say):
+a refused one is not a solution, and the search goes on from new seeds (status 'rejected' when
+every candidate was refused).
+cost: None, or cost(q) -> float, lower is better: replaces select, searches the whole budget
+(as select other than first), and the result's selected_by is 'custom'.
+consistency_limits: None (the Solver's), or dof bounds >= 0 (inf: free) on |q - seed| per joint
+for this call: restarts are drawn within them and solutions outside them refused.
+accept and cost are called with the GIL held; an exception they raise is raised here.
 An unreachable target still returns its best q with its status; bad input is ValueError.)")
       .def("solve_all", &PySolver::solve_all, py::arg("target"), py::arg("seed") = py::none(),
-           R"(solve_all(target, seed=None) -> list of arrays
+           py::arg("accept") = py::none(), py::arg("consistency_limits") = py::none(),
+           R"(solve_all(target, seed=None, accept=None, consistency_limits=None) -> list of arrays
 
 Every distinct converged solution found (the IK branches, told apart to 1e-3 rad) by restarts
 that go on after a solution converges, until max_restarts or the time budget (None: 5 ms, TRAC-IK's
 timeout; float('inf') leaves max_restarts alone, and the list reproducible). target and seed are
-as solve() takes them; an unreachable target gives an empty list. Releases the GIL.)")
-      .def("solve_batch", &PySolver::solve_batch, py::arg("targets"), py::arg("seeds") = py::none(),
-           py::arg("threads") = py::none(), py::arg("progress") = py::none(),
-           R"(solve_batch(targets, seeds=None, threads=None, progress=None) -> BatchResult
+as solve() takes them; an unreachable target gives an empty list; only solutions that accept and
+the consistency limits take are listed (as solve() says). Releases the GIL.)")
+      .def("solutions", &PySolver::solutions, py::arg("target"), py::arg("seed") = py::none(),
+           py::arg("accept") = py::none(), py::arg("max_solutions") = py::none(),
+           py::keep_alive<0, 1>(),
+           R"(solutions(target, seed=None, accept=None, max_solutions=None) -> iterator of arrays
+
+The distinct solutions of solve_all's search, lazily, in the order found: the search runs on a
+worker thread without the GIL and queues each solution accept takes (called with the GIL held).
+It ends after max_solutions solutions (None: at max_restarts or the time budget, as solve_all).
+Closing the iterator (close(), or deleting it) stops the search. An exception accept raises is
+raised by the iteration that reaches it.)")
+      .def(
+          "solve_batch", &PySolver::solve_batch, py::arg("targets"), py::arg("seeds") = py::none(),
+          py::arg("threads") = py::none(), py::arg("progress") = py::none(),
+          py::arg("accept") = py::none(), py::arg("consistency_limits") = py::none(),
+          R"(solve_batch(targets, seeds=None, threads=None, progress=None, accept=None, consistency_limits=None) -> BatchResult
 
 targets: an (N, 4, 4) array of poses, an (N, 7) array of x, y, z, qw, qx, qy, qz, or a list of N
 Goals.
@@ -709,7 +932,10 @@ entries, each None or dof values.
 threads: how many threads solve (None: every core). Each target is solved exactly as solve()
 would solve it, so without a time budget the results are identical for any thread count.
 progress: called as progress(done, total) after each target (from a solving thread, with the
-GIL); returning False stops the batch, an exception stops it and is raised here.
+GIL); returning False stops the batch (the targets in progress and those not started get status
+'stopped'), an exception stops it and is raised here.
+accept, consistency_limits: as solve() takes them; accept is called from the solving threads,
+with the GIL held.
 Every target and seed is checked before solving (ValueError naming targets[i] or seeds[i]); the
 GIL is released while solving.)")
       .def(

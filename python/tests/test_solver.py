@@ -52,7 +52,8 @@ def test_solver_defaults_are_the_libraries_and_the_docstring_lists_them(ur5):
     assert solver.options == {"tol_rot": 1e-9, "tol_pos": None, "max_iterations": 100,
                               "time_budget_ms": None, "max_restarts": 100, "random_seed": 1,
                               "lambda_": None, "select": "first", "posture": "none",
-                              "preferred": None, "posture_weights": None, "max_posture_steps": 30}
+                              "preferred": None, "posture_weights": None, "max_posture_steps": 30,
+                              "consistency_limits": None}
     for text in ["tol_rot=1e-09", "max_iterations=100", "max_restarts=100", "random_seed=1",
                  "time_budget_ms=None", "lambda_=None", 'select="first"', 'posture="none"',
                  "max_posture_steps=30", "settings=None"]:
@@ -222,7 +223,7 @@ def test_progress_counts_every_target_and_false_stops_the_batch(ur5, rng):
     assert stopped.stopped
     unsolved = [i for i, m in enumerate(stopped.message) if "the batch was stopped" in m]
     assert 0 < len(unsolved) <= 200 - 5
-    assert all(stopped.status[i] == "invalid_input" for i in unsolved)
+    assert all(stopped.status[i] == "stopped" for i in unsolved)
     assert np.isnan(stopped.q[unsolved]).all()
 
 
