@@ -397,8 +397,10 @@ class PySolver {
     std::stop_source stop;
     std::optional<py::error_already_set> progress_error;
     BatchControl control;
-    control.stop = stop.get_token();
     if (!progress.is_none()) {
+      // Only progress can stop a batch: without it the solves get no stop token, which keeps KDL's
+      // slices at their full length (a run that can be stopped slices them at 10 iterations).
+      control.stop = stop.get_token();
       control.progress = [&](std::size_t done, std::size_t total) {
         py::gil_scoped_acquire acquire;
         if (progress_error) return;

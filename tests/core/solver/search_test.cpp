@@ -29,6 +29,7 @@
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/registry.hpp"
 #include "screwik/solver.hpp"
+#include "screwik/trajectory.hpp"
 #include "support/random_robots.hpp"
 #include "support/solve_checks.hpp"
 #include "support/ur_analytic_ik.hpp"
@@ -374,6 +375,28 @@ TEST_F(Ur5Search, AStopRequestedBeforeTheSolveEndsItAtOnce) {
   EXPECT_EQ(result.iterations, 0);
   EXPECT_EQ(result.restarts, 0);
   EXPECT_EQ(result.q.size(), 6);
+}
+
+// The tracker's attempts pass through accept: seeded on the elbow-down branch of a path, a
+// tracker that accepts only the elbow-up branch returns that branch at every point it reaches.
+TEST_F(Ur5Search, EveryTrackedPointHasPassedAccept) {
+  Eigen::VectorXd start(6);
+  start << 0.4, -1.2, -1.0, -0.6, 1.1, 0.3;
+  std::vector<TimedPose> path;
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::VectorXd q = start + 0.01 * k * Eigen::VectorXd::Ones(6);
+    path.push_back({0.01 * k, forward_kinematics(robot, q)});
+  }
+  SearchHooks hooks;
+  hooks.accept = [](const Eigen::Ref<const Eigen::VectorXd>& q) { return !elbow_down(q); };
+  const Trajectory trajectory = solve_trajectory(
+      robot, path, solver, search_options(Selection::kFirst, 100), start, TrackingOptions{}, hooks);
+  EXPECT_GT(trajectory.converged, 15);
+  for (const TrajectoryPoint& point : trajectory.points) {
+    if (point.status != SolveStatus::kConverged) continue;
+    EXPECT_FALSE(elbow_down(point.q)) << point.q.transpose();
+    EXPECT_LT(pose_gap(robot, point.q, point.target.pose), 1e-8);
+  }
 }
 
 TEST(SearchStop, AStopFromAnotherThreadEndsTheRunningIterationAndTheSearch) {
