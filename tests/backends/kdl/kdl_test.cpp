@@ -9,6 +9,7 @@
 
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <random>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -227,6 +228,30 @@ TEST_P(KdlBackendTest, RecordsATraceEntryPerSlice) {
   }
   EXPECT_NEAR(result.trace.back().err_rot, result.err_rot, 1e-12);
   EXPECT_NEAR(result.trace.back().err_pos, result.err_pos, 1e-9);
+}
+
+// A run that can be stopped (RunOptions::stop) checks the stop between slices of at most
+// kStoppableSliceIterations, whatever slice_iterations says: a stop ends it within 10 iterations.
+// Unreachable at tolerances of 0, the run goes to its limit, one trace entry per slice.
+TEST_P(KdlBackendTest, ARunThatCanBeStoppedSlicesAtMostTenIterations) {
+  const Robot robot = builtin_robot("wam7r");
+  const auto& paper = test::paper_robot("wam7r");
+  Eigen::Matrix4d far = paper.T_goal_computed;
+  far.topRightCorner<3, 1>() *= 100.0;
+  RunOptions options = standard_options(200);
+  options.tol_rot = 0.0;
+  options.tol_pos = 0.0;
+  options.record_trace = true;
+  std::stop_source never;
+  options.stop = never.get_token();
+  const SolveResult result = backend(KdlOptions{.slice_iterations = 50})
+                                 ->solve(Objective(robot, far), paper.theta_in.at("in"), options);
+  ASSERT_GT(result.iterations, 10)
+      << "the test needs a run longer than a slice: " << result.brief_report();
+  for (std::size_t k = 1; k < result.trace.size(); ++k) {
+    EXPECT_LE(result.trace[k].iteration - result.trace[k - 1].iteration, kStoppableSliceIterations);
+  }
+  EXPECT_EQ(kStoppableSliceIterations, 10);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kdl, KdlBackendTest, ::testing::Values("kdl-nr-jl", "kdl-lma"));
