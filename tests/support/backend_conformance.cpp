@@ -203,11 +203,8 @@ TEST_P(BackendTest, ReportsTheTimeLimitWhenTheBudgetIsSpent) {
 TEST_P(BackendTest, AStopRequestedBeforeTheRunEndsIt) {
   const Robot robot = builtin_robot("wam7r");
   const auto& paper = test::paper_robot("wam7r");
-  Eigen::Matrix4d far = paper.T_goal_computed;
-  far.topRightCorner<3, 1>() *= 100.0;
-  RunOptions options = standard_options(1000000000);
-  options.tol_rot = 0.0;
-  options.tol_pos = 0.0;
+  const Eigen::Matrix4d far = test::out_of_reach(paper.T_goal_computed);
+  RunOptions options = test::to_the_iteration_limit(1000000000);
   std::stop_source source;
   source.request_stop();
   options.stop = source.get_token();

@@ -20,6 +20,20 @@ inline RunOptions standard_options(int max_iterations) {
   return options;
 }
 
+// Tolerances of 0: a run ends at its iteration limit (or by a stop), never earlier.
+inline RunOptions to_the_iteration_limit(int max_iterations) {
+  RunOptions options = standard_options(max_iterations);
+  options.tol_rot = 0.0;
+  options.tol_pos = 0.0;
+  return options;
+}
+
+// The pose with its position 100 times as far from the base: out of reach.
+inline Eigen::Matrix4d out_of_reach(Eigen::Matrix4d pose) {
+  pose.topRightCorner<3, 1>() *= 100.0;
+  return pose;
+}
+
 // Whether FK of the returned Θ reaches the objective's goal within the tolerances, by the goal's
 // own measures (limits not checked).
 inline bool reaches_pose(const Objective& objective, const SolveResult& result,
