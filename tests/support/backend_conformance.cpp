@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <stop_token>
 #include <string>
 #include <thread>
 #include <vector>
@@ -192,6 +193,25 @@ TEST_P(BackendTest, ReportsTheTimeLimitWhenTheBudgetIsSpent) {
   const SolveResult result = backend()->solve(objective, paper.theta_in.at("in"), options);
   EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.brief_report();
   EXPECT_LE(result.iterations, 1) << result.brief_report();
+  EXPECT_TRUE(result.q.allFinite());
+}
+
+// A stop (RunOptions::stop) requested before the run ends it at its first check: no iteration,
+// or at most one unit of work (KDL's slice of at most 10 iterations, NLopt's first evaluations),
+// on an unreachable goal at tolerances of 0 and a billion iterations. (A stop from another thread
+// during a run: search_test.cpp.)
+TEST_P(BackendTest, AStopRequestedBeforeTheRunEndsIt) {
+  const Robot robot = builtin_robot("wam7r");
+  const auto& paper = test::paper_robot("wam7r");
+  const Eigen::Matrix4d far = test::out_of_reach(paper.T_goal_computed);
+  RunOptions options = test::to_the_iteration_limit(1000000000);
+  std::stop_source source;
+  source.request_stop();
+  options.stop = source.get_token();
+  const SolveResult result =
+      backend()->solve(Objective(robot, far), paper.theta_in.at("in"), options);
+  EXPECT_EQ(result.status, SolveStatus::kStopped) << result.brief_report();
+  EXPECT_LE(result.iterations, 10) << result.brief_report();
   EXPECT_TRUE(result.q.allFinite());
 }
 
