@@ -18,7 +18,8 @@
 namespace screwik {
 namespace {
 
-// First and second derivatives of q(t) at every point, from the neighbours' values and times.
+// First and second derivatives of q(t) at every point, from the neighbours' values and times
+// (n >= 2 points, as solve_trajectory requires).
 void differentiate(std::vector<TrajectoryPoint>& points) {
   const std::size_t n = points.size();
   auto q = [&](std::size_t i) -> const Eigen::VectorXd& { return points[i].q; };
@@ -28,13 +29,18 @@ void differentiate(std::vector<TrajectoryPoint>& points) {
     const std::size_t after = i + 1 == n ? n - 1 : i + 1;
     points[i].velocity = (q(after) - q(before)) / (t(after) - t(before));
   }
+  if (n < 3) {
+    // Two points make a straight line in joint space: there is no second difference to take.
+    for (TrajectoryPoint& point : points) point.acceleration = Eigen::VectorXd::Zero(q(0).size());
+    return;
+  }
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double h0 = t(i) - t(i - 1), h1 = t(i + 1) - t(i);
     points[i].acceleration = 2.0 * ((q(i + 1) - q(i)) / h1 - (q(i) - q(i - 1)) / h0) / (h0 + h1);
   }
   // At the ends the second difference needs a neighbour that is not there: take the next one's.
-  points.front().acceleration = points[std::min<std::size_t>(1, n - 1)].acceleration;
-  points.back().acceleration = points[n >= 2 ? n - 2 : 0].acceleration;
+  points.front().acceleration = points[1].acceleration;
+  points.back().acceleration = points[n - 2].acceleration;
 }
 
 bool is_jump(const Robot& robot, const Eigen::VectorXd& from, const Eigen::VectorXd& to,

@@ -69,6 +69,15 @@ def test_velocities_and_accelerations_are_those_of_the_joint_path(ur5, rng):
     np.testing.assert_array_equal(track.acceleration[-1], track.acceleration[-2])
 
 
+def test_two_poses_have_their_velocity_and_zero_acceleration(ur5):
+    times = np.array([0.0, 1.0])
+    poses, _ = linear_path(ur5, times)
+    track = screwik.Solver(ur5).solve_trajectory(times, poses, seed=Q_START)
+    assert track.converged.all()
+    np.testing.assert_allclose(track.velocity, np.tile(MOTION, (2, 1)), atol=1e-6)
+    np.testing.assert_array_equal(track.acceleration, np.zeros((2, 6)))
+
+
 def test_a_jump_of_the_path_is_reported_where_it_happens(ur5):
     times = np.linspace(0.0, 0.4, 41)
     poses, _ = linear_path(ur5, times)

@@ -199,6 +199,27 @@ TEST_F(TrajectoryCommand, PosesFileRoundTripsThroughTheSolver) {
   }
 }
 
+// The shortest path, two poses, is solved and written whole: its one velocity and zero
+// acceleration.
+TEST_F(TrajectoryCommand, TwoPosesAreSolvedAndWritten) {
+  const std::filesystem::path dir = test_directory();
+  write_file(dir / "two.csv",
+             "t,x,y,z,qw,qx,qy,qz\n0,400,200,300,0,1,0,0\n1,400,201,300,0,1,0,0\n");
+  const ProcessResult run = run_screwik({"trajectory", "--robot", "ur5", "--poses",
+                                         (dir / "two.csv").string(), "--out", dir.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Csv csv = read_csv(dir / "trajectory.csv");
+  ASSERT_EQ(csv.rows.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(csv.rows[i][static_cast<std::size_t>(csv.column("status"))], "converged");
+    for (int j = 1; j <= 6; ++j) {
+      const std::string k = std::to_string(j);
+      EXPECT_EQ(csv.number(i, "ddq" + k), 0.0);
+      EXPECT_NEAR(csv.number(i, "dq" + k), csv.number(1, "q" + k) - csv.number(0, "q" + k), 1e-12);
+    }
+  }
+}
+
 // --posture runs after every point's solve and keeps every point on its target (by FK); a
 // --preferred without --posture preferred, or of the wrong size, is a clear error.
 TEST_F(TrajectoryCommand, PostureKeepsEveryPointOnItsTarget) {

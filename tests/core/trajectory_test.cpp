@@ -101,6 +101,23 @@ TEST(Trajectory, WarmStartsDifferencesAndOneBranchJump) {
   EXPECT_TRUE(near(trajectory.points[4].acceleration, a3));
 }
 
+TEST(Trajectory, TwoPosesHaveTheirVelocityAndZeroAcceleration) {
+  const Robot robot = builtin_robot("3r");
+  Eigen::VectorXd q0(3), q1(3);
+  q0 << 0.1, 0.2, 0.3;
+  q1 << 0.2, 0.1, 0.35;
+  const Path path = path_through(robot, {q0, q1}, {0.0, 0.5});
+  const Solver solver({std::make_shared<test::OracleBackend>("oracle", path.q)});
+  const Trajectory trajectory =
+      solve_trajectory(robot, path.poses, solver, no_restarts(), q0, TrackingOptions{});
+  ASSERT_EQ(trajectory.points.size(), 2u);
+  for (const TrajectoryPoint& point : trajectory.points) {
+    EXPECT_LT((point.velocity - (q1 - q0) / 0.5).norm(), 1e-9);
+    ASSERT_EQ(point.acceleration.size(), 3);
+    EXPECT_EQ(point.acceleration, Eigen::VectorXd::Zero(3));
+  }
+}
+
 TEST(Trajectory, PrismaticJumpThresholdScalesWithTheRobotSize) {
   const Robot robot = builtin_robot("3p");
   const double bound = 0.5 * robot.length_scale() / (2.0 * std::numbers::pi);

@@ -74,9 +74,10 @@ struct TrackingOptions {
 // is moved by whole turns to the value nearest the previous point (continuous joints without bound,
 // limited ones within their limits), so the path's joint values are continuous and may leave
 // (−π, π]. Velocities are central differences (one-sided at the ends) and accelerations second
-// differences on the path's own (possibly non-uniform) times. Throws InputError for a path of
-// fewer than two poses, with times that do not increase, a seed of the wrong size, a jump_rad that
-// is not positive or negative near restarts or radius.
+// differences on the path's own (possibly non-uniform) times, the ends taking their neighbour's
+// (a path of two poses has zero acceleration: a straight line has no second difference). Throws
+// InputError for a path of fewer than two poses, with times that do not increase, a seed of the
+// wrong size, a jump_rad that is not positive or negative near restarts or radius.
 Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& path,
                             const Solver& solver, const SolverOptions& options,
                             const Eigen::VectorXd& seed, const TrackingOptions& tracking);
