@@ -118,6 +118,12 @@ Robot::Robot(std::string name, std::vector<Joint> joints, const Eigen::Matrix4d&
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     const Joint& j = joints_[i];
     const std::string where = model + joint_label(j, i) + ": ";
+    for (std::size_t k = 0; k < i && !j.name.empty(); ++k) {
+      if (joints_[k].name == j.name) {
+        throw ModelError(where + "joint " + std::to_string(k + 1) +
+                         " has the same name: joint names must be unique");
+      }
+    }
     if (!all_finite(j.omega)) throw ModelError(where + "omega contains NaN or infinity");
     if (!all_finite(j.v)) throw ModelError(where + "v contains NaN or infinity");
     if (!std::isfinite(j.v.squaredNorm() * kLengthHeadroom) ||

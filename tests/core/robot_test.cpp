@@ -177,6 +177,16 @@ TEST(Robot, RejectsLowerLimitAboveUpper) {
   EXPECT_NO_THROW(make_robot(joints));
 }
 
+TEST(Robot, RejectsTwoJointsOfTheSameName) {
+  std::vector<Joint> joints = valid_joints();
+  joints.back().name = joints.front().name;
+  expect_message_names(
+      model_error([&] { return make_robot(joints); }),
+      {"joint " + std::to_string(joints.size()), "joint 1", joints.front().name, "unique"});
+  for (Joint& joint : joints) joint.name.clear();  // unnamed joints are told apart by index
+  EXPECT_NO_THROW(make_robot(joints));
+}
+
 TEST(Robot, LengthScaleOfUr5IsHomeDistancePlusFarthestRevoluteAxis) {
   // Table 2: p_M = (817, 191, −6); the axes' distances from the base origin are |v_i| (|ω| = 1),
   // the largest |(−109, 817, 0)| for θ5.

@@ -44,7 +44,8 @@ struct Joint {
 
 class Robot {
  public:
-  // Validates the chain; throws ModelError naming the joint and field that is wrong.
+  // Validates the chain; throws ModelError naming the joint and field that is wrong (a joint's
+  // name, when given, must differ from every other joint's: names select joints).
   Robot(std::string name, std::vector<Joint> joints, const Eigen::Matrix4d& home,
         std::string length_unit = "");
 
