@@ -27,7 +27,8 @@ else()
   message(STATUS "SCREWIK_WITH_URDF=OFF: URDF loading is not built")
 endif()
 
-add_library(screwik_models src/model_file.cpp src/target_file.cpp src/located_json.cpp src/text_file.cpp
+add_library(screwik_models src/model_file.cpp src/target_file.cpp src/located_json.cpp
+  src/input_file.cpp
   ${urdf_source}
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp)
 add_library(screwik::models ALIAS screwik_models)

@@ -1,6 +1,7 @@
 #include "located_json.hpp"
 
 #include <algorithm>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -52,7 +53,7 @@ class LocatingParser {
   bool start_object(std::size_t n) {
     value();
     path_.push_back({false, 0, "", {}});
-    return dom_.start_object(n);
+    return !too_deep() && dom_.start_object(n);
   }
   // A key given twice in one object stops the parse: nlohmann would keep the last value silently.
   bool key(json::string_t& k) {
@@ -74,7 +75,7 @@ class LocatingParser {
   bool start_array(std::size_t n) {
     value();
     path_.push_back({true, 0, "", {}});
-    return dom_.start_array(n);
+    return !too_deep() && dom_.start_array(n);
   }
   bool end_array() {
     path_.pop_back();
@@ -88,6 +89,8 @@ class LocatingParser {
 
   // Whether the parse stopped at a key given twice in one object (where() and field() name it).
   bool duplicate() const { return duplicate_; }
+  // Whether it stopped at an array or object nested deeper than kMaxJsonDepth (where() names it).
+  bool nested_too_deep() const { return nested_too_deep_; }
   // "joint 3" for a value inside the third item of the list, "" at the top level.
   const std::string& where() const { return where_.first; }
   // The field within it, as a JSON path: "omega[1]", "home[0][3]", or "".
@@ -103,6 +106,15 @@ class LocatingParser {
 
   void value() {
     if (!path_.empty() && path_.back().array) ++path_.back().values;
+  }
+
+  // After an array or object has started: whether it lies deeper than kMaxJsonDepth. The item is
+  // named, not the field: its path would be hundreds of levels long.
+  bool too_deep() {
+    if (path_.size() <= kMaxJsonDepth) return false;
+    where_ = {describe_path().first, ""};
+    nested_too_deep_ = true;
+    return true;
   }
 
   // After a value has ended: an item of the top-level list goes to on_item_, then leaves the DOM
@@ -144,6 +156,7 @@ class LocatingParser {
   std::vector<Level> path_;
   std::pair<std::string, std::string> where_;
   bool duplicate_ = false;
+  bool nested_too_deep_ = false;
 };
 
 }  // namespace
@@ -153,8 +166,12 @@ LocatedJson parse_located_json(std::string_view text, std::string_view list_key,
   LocatedJson out;
   LocatingParser parser(out.document, list_key, item_label, on_item);
   try {
-    if (!json::sax_parse(text.begin(), text.end(), &parser) && parser.duplicate()) {
-      out.error = "'" + parser.field() + "' is given twice";
+    if (!json::sax_parse(text.begin(), text.end(), &parser)) {
+      if (parser.duplicate()) out.error = "'" + parser.field() + "' is given twice";
+      if (parser.nested_too_deep()) {
+        out.error = "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) +
+                    " levels (the most allowed)";
+      }
     }
   } catch (const json::exception& e) {
     // Error 406 is a number too large for a double (it would be ±inf): name its field. A syntax
@@ -166,6 +183,53 @@ LocatedJson parse_located_json(std::string_view text, std::string_view list_key,
   if (!out.error.empty()) {
     out.item = parser.where();
     out.document = json();
+  }
+  return out;
+}
+
+std::string json_excerpt(const json& value, std::size_t max_chars) {
+  // Depth first with a stack of the open containers and the next element of each.
+  struct Open {
+    const json* container;
+    json::const_iterator next;
+  };
+  std::vector<Open> open;
+  std::string out;
+  const json* pending = &value;
+  while (out.size() <= max_chars) {
+    if (pending != nullptr) {
+      if (pending->is_structured()) {
+        out += pending->is_array() ? '[' : '{';
+        open.push_back({pending, pending->cbegin()});
+      } else if (pending->is_string() &&
+                 pending->get_ref<const std::string&>().size() > max_chars) {
+        out += json(pending->get_ref<const std::string&>().substr(0, max_chars))
+                   .dump(-1, ' ', false, json::error_handler_t::replace);
+      } else {
+        out += pending->dump(-1, ' ', false, json::error_handler_t::replace);
+      }
+      pending = nullptr;
+    }
+    if (open.empty()) break;
+    Open& top = open.back();
+    if (top.next == top.container->cend()) {
+      out += top.container->is_array() ? ']' : '}';
+      open.pop_back();
+      continue;
+    }
+    if (top.next != top.container->cbegin()) out += ',';
+    if (top.container->is_object()) {
+      out += json(top.next.key()).dump(-1, ' ', false, json::error_handler_t::replace) + ':';
+    }
+    pending = &*top.next;
+    ++top.next;
+  }
+  if (out.size() > max_chars) {
+    // Cut before a UTF-8 continuation byte, never inside a character.
+    std::size_t cut = max_chars;
+    while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xC0) == 0x80) --cut;
+    out.resize(cut);
+    out += "...";
   }
   return out;
 }

@@ -11,8 +11,8 @@
 #include "builtin_robots.hpp"
 #include "located_json.hpp"
 #include "screwik/error.hpp"
+#include "screwik/input_file.hpp"
 #include "screwik/urdf.hpp"
-#include "text_file.hpp"
 
 namespace screwik {
 namespace {
@@ -56,7 +56,7 @@ class Reader {
   }
 
   double number(const json& value, const std::string& where, const std::string& what) const {
-    if (!value.is_number()) fail(where, what + " must be a number, got " + value.dump());
+    if (!value.is_number()) fail(where, what + " must be a number, got " + json_excerpt(value));
     const double x = value.get<double>();
     if (!std::isfinite(x)) fail(where, what + " is not finite");
     return x;
@@ -64,7 +64,8 @@ class Reader {
 
   Eigen::Vector3d vector3(const json& value, const std::string& where, const char* key) const {
     if (!value.is_array() || value.size() != 3) {
-      fail(where, std::string("'") + key + "' must be an array of 3 numbers, got " + value.dump());
+      fail(where,
+           std::string("'") + key + "' must be an array of 3 numbers, got " + json_excerpt(value));
     }
     Eigen::Vector3d x;
     for (int i = 0; i < 3; ++i) x[i] = number(value[i], where, std::string("'") + key + "'");
@@ -116,7 +117,7 @@ Joint parse_joint(const Reader& reader, const json& j, std::size_t index) {
   if (j.contains("limits")) {
     const json& limits = j["limits"];
     if (!limits.is_array() || limits.size() != 2) {
-      reader.fail(where, "'limits' must be [lower, upper], got " + limits.dump());
+      reader.fail(where, "'limits' must be [lower, upper], got " + json_excerpt(limits));
     }
     joint.with_limits(reader.number(limits[0], where, "lower limit"),
                       reader.number(limits[1], where, "upper limit"));
@@ -163,7 +164,7 @@ Robot robot_from_json_text(std::string_view text, const std::string& source) {
 }
 
 Robot load_robot_file(const std::string& path) {
-  return robot_from_json_text(read_text_file<ModelError>(path, "model file"), path);
+  return robot_from_json_text(read_input_file<ModelError>(path, "model file"), path);
 }
 
 std::string robot_to_json_text(const Robot& robot) {

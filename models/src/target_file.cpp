@@ -9,8 +9,8 @@
 
 #include "located_json.hpp"
 #include "screwik/error.hpp"
+#include "screwik/input_file.hpp"
 #include "screwik/lie_group.hpp"
-#include "text_file.hpp"
 
 namespace screwik {
 namespace {
@@ -18,7 +18,7 @@ namespace {
 using nlohmann::json;
 
 double finite_number(const json& value, const std::string& where) {
-  if (!value.is_number()) throw InputError(where + " must be a number, got " + value.dump());
+  if (!value.is_number()) throw InputError(where + " must be a number, got " + json_excerpt(value));
   const double x = value.get<double>();
   if (!std::isfinite(x)) throw InputError(where + " is not finite");
   return x;
@@ -65,7 +65,7 @@ Vector6d parse_components(const json& value, bool bounds, const std::string& whe
       continue;
     }
     const double x = finite_number(item, item_where);
-    if (x < 0.0) throw InputError(item_where + " must be >= 0, got " + item.dump());
+    if (x < 0.0) throw InputError(item_where + " must be >= 0, got " + json_excerpt(item));
     v[static_cast<Eigen::Index>(k)] = x;
   }
   return v;
@@ -74,7 +74,7 @@ Vector6d parse_components(const json& value, bool bounds, const std::string& whe
 ErrorFrame parse_frame(const json& value, const std::string& where) {
   const std::optional<ErrorFrame> frame =
       value.is_string() ? parse_error_frame(value.get<std::string>()) : std::nullopt;
-  if (!frame) throw InputError(where + " must be \"tool\" or \"base\", got " + value.dump());
+  if (!frame) throw InputError(where + " must be \"tool\" or \"base\", got " + json_excerpt(value));
   return *frame;
 }
 
@@ -279,7 +279,7 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
         throw InputError(where +
                          ": 'goal' must be \"pose\", \"position\", \"orientation\", \"axis\", "
                          "\"bounded\" or \"weighted\", got " +
-                         stated.dump());
+                         json_excerpt(stated));
       }
       if (*parsed != kind) {
         throw InputError(where + ": 'goal' is \"" + to_string(*parsed) +
@@ -327,7 +327,7 @@ TargetFile read_target_file(const std::string& path, const Robot& robot, bool or
     if (t.contains("seed")) target.seed = parse_seed(t["seed"], robot, where + ": 'seed'");
     file.targets.push_back(std::move(target));
   };
-  const LocatedJson parsed = parse_located_json(read_text_file<InputError>(path, "targets file"),
+  const LocatedJson parsed = parse_located_json(read_input_file<InputError>(path, "targets file"),
                                                 "targets", "target", read_target);
   if (!parsed.error.empty()) {
     throw InputError(path + ": " + (parsed.item.empty() ? "" : parsed.item + ": ") + parsed.error);

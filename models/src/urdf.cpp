@@ -10,10 +10,11 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "screwik/error.hpp"
-#include "text_file.hpp"
+#include "screwik/input_file.hpp"
 
 namespace screwik {
 namespace {
@@ -59,6 +60,53 @@ std::optional<std::size_t> invalid_utf8_at(std::string_view text) {
   return std::nullopt;
 }
 
+// Elements nest at most this deep (<robot> is level 1): a URDF needs 4, and tinyxml parses
+// nested elements by recursion, so a deeper document could overflow the stack.
+constexpr int kMaxUrdfDepth = 128;
+
+// The line of the first element of `xml` nested deeper than kMaxUrdfDepth, or nullopt. A scan of
+// the tags alone (comments, CDATA sections, processing instructions and declarations skipped,
+// quoted attribute values passed over), without recursion, for a text tinyxml is yet to parse.
+std::optional<std::size_t> line_nested_too_deep(std::string_view xml) {
+  int depth = 0;
+  std::size_t i = 0;
+  const auto skip_past = [&](std::string_view end) {
+    const std::size_t found = xml.find(end, i);
+    i = found == std::string_view::npos ? xml.size() : found + end.size();
+  };
+  while ((i = xml.find('<', i)) != std::string_view::npos) {
+    const std::string_view rest = xml.substr(i);
+    if (rest.starts_with("<!--")) {
+      skip_past("-->");
+    } else if (rest.starts_with("<![CDATA[")) {
+      skip_past("]]>");
+    } else if (rest.starts_with("<?")) {
+      skip_past("?>");
+    } else if (rest.starts_with("<!")) {
+      skip_past(">");
+    } else if (rest.starts_with("</")) {
+      --depth;
+      skip_past(">");
+    } else {
+      const std::size_t start = i;
+      char quote = 0;
+      for (++i; i < xml.size() && (quote != 0 || xml[i] != '>'); ++i) {
+        if (quote != 0 && xml[i] == quote) {
+          quote = 0;
+        } else if (quote == 0 && (xml[i] == '"' || xml[i] == '\'')) {
+          quote = xml[i];
+        }
+      }
+      if (++depth > kMaxUrdfDepth) {
+        return 1 + static_cast<std::size_t>(std::count(xml.begin(), xml.begin() + start, '\n'));
+      }
+      if (i < xml.size() && xml[i - 1] == '/') --depth;  // an empty element: <a/>
+      if (i < xml.size()) ++i;
+    }
+  }
+  return std::nullopt;
+}
+
 class UrdfChain {
  public:
   UrdfChain(std::string_view xml, std::string source) : source_(std::move(source)) {
@@ -66,6 +114,10 @@ class UrdfChain {
     // the text when the last one is cut short: check the encoding first.
     if (const std::optional<std::size_t> bad = invalid_utf8_at(xml)) {
       fail("not valid UTF-8 text (byte " + std::to_string(*bad + 1) + "): a URDF is an XML file");
+    }
+    if (const std::optional<std::size_t> line = line_nested_too_deep(xml)) {
+      fail("the element at line " + std::to_string(*line) + " is nested deeper than " +
+           std::to_string(kMaxUrdfDepth) + " levels (the most allowed)");
     }
     const std::string text(xml);
     // urdfdom reports malformed XML as tinyxml's bare description; say where it is.
@@ -300,7 +352,7 @@ Robot robot_from_urdf_text(std::string_view xml, const std::string& base_link,
 
 Robot load_urdf(const std::string& path, const std::string& base_link,
                 const std::string& tip_link) {
-  return robot_from_urdf_text(read_text_file<ModelError>(path, "URDF file"), base_link, tip_link,
+  return robot_from_urdf_text(read_input_file<ModelError>(path, "URDF file"), base_link, tip_link,
                               path);
 }
 

@@ -115,6 +115,32 @@ def test_library_errors_are_value_errors_with_the_library_message(tmp_path):
         screwik.load_robot(str(bad))
 
 
+def test_deep_nesting_and_repeated_joint_names_are_value_errors():
+    # Each in its own interpreter: deep nesting overflowed the stack, which would end this one.
+    script = """
+import screwik
+deep_json = '{"name": "d", "joints": ' + '[' * 60000 + ']' * 60000 + '}'
+deep_urdf = '<robot name="d">' + '<a>' * 50000 + '</a>' * 50000 + '</robot>'
+cases = [(screwik.robot_from_model_text, deep_json, "256")]
+if screwik.urdf_support():
+    cases.append((screwik.robot_from_urdf_text, deep_urdf, "128"))
+for load, text, limit in cases:
+    try:
+        load(text)
+    except ValueError as e:
+        assert "nested deeper than " + limit in str(e), str(e)
+    else:
+        raise AssertionError("no ValueError")
+"""
+    run = subprocess.run(["/usr/bin/python3", "-c", script], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    joint = {"type": "revolute", "name": "j", "omega": [0, 0, 1], "v": [0, 0, 0]}
+    model = {"name": "twice", "joints": [joint, joint],
+             "home": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}
+    with pytest.raises(ValueError, match="joint 2 .* unique"):
+        screwik.robot_from_model_text(json.dumps(model))
+
+
 @pytest.mark.parametrize("q, match", [
     (np.zeros(5), r"needs 6 joint values .* got shape \(5,\)"),
     (np.zeros((2, 6)), r"got shape \(2, 6\)"),

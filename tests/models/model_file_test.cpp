@@ -272,6 +272,12 @@ TEST(ModelFileErrors, DuplicateKeysAndEmptyChainsAreErrors) {
               AllOf(HasSubstr("bad.json"), HasSubstr("'joints' is empty")));
 }
 
+TEST(ModelFileErrors, NestingDeeperThan256LevelsIsAnErrorNamingTheLimit) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_THAT(model_error_of_text(model_text(kValidJoint, deep)),
+              AllOf(HasSubstr("bad.json"), HasSubstr("nested deeper than 256 levels")));
+}
+
 TEST(ModelFileErrors, MissingFileIsNamed) {
   EXPECT_THAT(model_error_of([] { load_robot("no/such/robot.json"); }),
               HasSubstr("cannot read model file 'no/such/robot.json'"));

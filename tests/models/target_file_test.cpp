@@ -20,6 +20,7 @@ namespace {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() /
@@ -294,6 +295,43 @@ TEST(TargetFile, EveryMalformedInputNamesTheFileTheTargetAndTheField) {
     }
     std::filesystem::remove(path);
   }
+}
+
+// Nesting up to 256 levels is parsed (and refused for its shape); deeper is an error naming the
+// file, the target and the limit, and never an excerpt of the value (a recursive dump of 60,000
+// levels overflowed the stack).
+TEST(TargetFile, NestingDeeperThan256LevelsIsAnErrorNamingTheLimit) {
+  const Robot robot = builtin_robot("3r");
+  const auto goal_nested = [](std::size_t levels) {
+    // The document and "targets", the target and its "goal" list make levels 1 to 3.
+    return R"({"targets":[{"position":[1,2,3],"goal":)" + std::string(levels - 3, '[') +
+           std::string(levels - 3, ']') + "}]}";
+  };
+  const std::string at_limit = file_with("deep256.json", goal_nested(256));
+  EXPECT_THAT(read_error(at_limit, robot),
+              AllOf(HasSubstr("target 1"), HasSubstr("'goal'"), Not(HasSubstr("nested"))));
+  const std::string deep = file_with("deep.json", goal_nested(60003));
+  const std::string message = read_error(deep, robot);
+  EXPECT_THAT(message, AllOf(HasSubstr(deep), HasSubstr("target 1"),
+                             HasSubstr("nested deeper than 256 levels")));
+  EXPECT_LT(message.size(), 300u);
+  std::filesystem::remove(at_limit);
+  std::filesystem::remove(deep);
+}
+
+// A value quoted in an error is cut short, however long it is.
+TEST(TargetFile, ValuesQuotedInErrorsAreCutShort) {
+  const Robot robot = builtin_robot("3r");
+  std::string list = "[0";
+  for (int i = 1; i < 100000; ++i) list += ",0";
+  list += "]";
+  const std::string path =
+      file_with("long.json", std::string(R"({"targets":[{"pose":)") + kIdentity +
+                                 R"(,"bounds":[1,1,1,1,1,1],"bounds_frame":)" + list + "}]}");
+  const std::string message = read_error(path, robot);
+  EXPECT_THAT(message, AllOf(HasSubstr("bounds_frame"), HasSubstr("[0,0,0"), HasSubstr("...")));
+  EXPECT_LT(message.size(), 300u);
+  std::filesystem::remove(path);
 }
 
 TEST(TargetFile, MissingFileIsAnInputErrorNamingIt) {

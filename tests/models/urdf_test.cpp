@@ -26,6 +26,7 @@ namespace {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 constexpr double kPi = 3.14159265358979323846;
 const std::string kUrdfDir = SCREWIK_URDF_DIR;
@@ -456,6 +457,22 @@ TEST(UrdfErrors, MalformedXmlIsReportedWithUrdfdomsReason) {
                                       {"a", "b"}),
                             "a", "b"),
               AllOf(HasSubstr("not a valid URDF model"), HasSubstr("j1")));
+}
+
+// tinyxml parses nested elements by recursion: deeper than 128 levels is refused before it runs,
+// naming the line. Empty elements count; comments, CDATA and a quoted '>' do not.
+TEST(UrdfErrors, NestingDeeperThan128LevelsIsAnErrorNamingTheLine) {
+  const auto nested = [](int levels) {
+    std::string xml = "<?xml version='1.0'?>\n<robot name='d'>\n<!-- <a> -->";
+    for (int i = 1; i < levels; ++i) xml += "<c/><a note='>'><![CDATA[<b>]]>";
+    for (int i = 1; i < levels; ++i) xml += "</a>";
+    return xml + "</robot>";
+  };
+  EXPECT_THAT(urdf_error_of(nested(128), "a", "b"), Not(HasSubstr("nested")));
+  EXPECT_THAT(urdf_error_of(nested(129), "a", "b"),
+              AllOf(HasSubstr("small.urdf"), HasSubstr("line 3"),
+                    HasSubstr("nested deeper than 128 levels")));
+  EXPECT_THAT(urdf_error_of(nested(50000), "a", "b"), HasSubstr("nested deeper than 128 levels"));
 }
 
 TEST(UrdfErrors, InvalidJointDataIsNamed) {
