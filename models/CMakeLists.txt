@@ -28,7 +28,7 @@ else()
 endif()
 
 add_library(screwik_models src/model_file.cpp src/target_file.cpp src/located_json.cpp
-  src/input_file.cpp
+  src/input_file.cpp src/output_file.cpp
   ${urdf_source}
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp)
 add_library(screwik::models ALIAS screwik_models)

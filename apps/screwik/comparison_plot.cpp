@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "screwik/error.hpp"
+#include "screwik/output_file.hpp"
 
 namespace screwik::cli {
 namespace {
@@ -47,8 +48,10 @@ void plot_comparison(const ComparisonReport& report, const std::vector<BackendRu
     for (const TargetOutcome& outcome : runs[b].outcomes) times.push_back(outcome.time_us);
     data["backends"][b]["times_us"] = std::move(times);
   }
-  const std::string command =
-      "/usr/bin/python3 " + shell_quoted(plot_script().string()) + " " + shell_quoted(output_path);
+  // The script draws into the temporary file, which replaces output_path once it succeeded.
+  OutputFile output(output_path);
+  const std::string command = "/usr/bin/python3 " + shell_quoted(plot_script().string()) + " " +
+                              shell_quoted(output.temporary_path().string());
   // A script that dies early must give an error message here, not a SIGPIPE.
   const auto previous_handler = std::signal(SIGPIPE, SIG_IGN);
   FILE* pipe = popen(command.c_str(), "w");
@@ -65,6 +68,7 @@ void plot_comparison(const ComparisonReport& report, const std::vector<BackendRu
                      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) +
                      "); it needs /usr/bin/python3 with matplotlib (Debian: python3-matplotlib)");
   }
+  output.commit();
 }
 
 }  // namespace screwik::cli

@@ -1,10 +1,10 @@
 // `screwik solve`: inverse kinematics for a targets file (JSON in, JSON out) or for one pose given
 // on the command line (a readable answer).
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 
 #include "commands.hpp"
@@ -18,6 +18,7 @@
 #include "screwik/error.hpp"
 #include "screwik/goal.hpp"
 #include "screwik/objective.hpp"
+#include "screwik/output_file.hpp"
 #include "screwik/target_file.hpp"
 #include "solver_flags.hpp"
 #include "target_pose.hpp"
@@ -128,16 +129,16 @@ void print_readable(const Robot& robot, const std::string& solver, GoalKind goal
 
 // Writes {"backend": …, "results": [ … ], "robot": …} one result at a time (a line each), so that
 // a run over a million targets never holds all its results; the keys come in the order
-// nlohmann's dump gives them.
+// nlohmann's dump gives them. A file is streamed into its temporary file (OutputFile), which
+// replaces `path` only once finished.
 class ResultsWriter {
  public:
   // To `path`, or to stdout when it is empty.
   ResultsWriter(const std::string& path, const std::string& robot, const std::string& backend)
-      : path_(path), robot_(robot) {
+      : robot_(robot) {
     if (!path.empty()) {
-      file_.open(path);
-      if (!file_) throw InputError("cannot write --output file '" + path + "'");
-      out_ = &file_;
+      file_.emplace(path);
+      out_ = &file_->stream();
     }
     *out_ << "{\n  \"backend\": " << json(backend).dump() << ",\n  \"results\": [";
   }
@@ -149,14 +150,16 @@ class ResultsWriter {
 
   void finish() {
     *out_ << "\n  ],\n  \"robot\": " << json(robot_).dump() << "\n}\n";
-    out_->flush();
-    if (!*out_) throw InputError("failed writing --output file '" + path_ + "'");
+    if (file_) {
+      file_->commit();
+    } else if (!out_->flush()) {
+      throw InputError("failed writing the results to stdout");
+    }
   }
 
  private:
-  std::ofstream file_;
+  std::optional<OutputFile> file_;
   std::ostream* out_ = &std::cout;
-  std::string path_;
   std::string robot_;
   bool first_ = true;
 };

@@ -3,7 +3,6 @@
 // and accelerations.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include "commands.hpp"
@@ -15,6 +14,7 @@
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
 #include "screwik/length_unit.hpp"
+#include "screwik/output_file.hpp"
 #include "solver_flags.hpp"
 #include "trajectory_csv.hpp"
 
@@ -68,10 +68,9 @@ int run_trajectory(const TrajectoryOptions& options) {
   std::filesystem::create_directories(directory);
   const std::filesystem::path csv = directory / "trajectory.csv";
   {
-    std::ofstream out(csv);
-    if (!out) throw InputError("cannot write " + csv.string());
-    write_trajectory_csv(robot, trajectory, out);
-    if (!out) throw InputError("failed writing " + csv.string());
+    OutputFile out(csv);
+    write_trajectory_csv(robot, trajectory, out.stream());
+    out.commit();
   }
   for (std::size_t i = 0; i < trajectory.points.size(); ++i) {
     const TrajectoryPoint& point = trajectory.points[i];

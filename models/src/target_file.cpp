@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -11,6 +10,7 @@
 #include "screwik/error.hpp"
 #include "screwik/input_file.hpp"
 #include "screwik/lie_group.hpp"
+#include "screwik/output_file.hpp"
 
 namespace screwik {
 namespace {
@@ -353,10 +353,9 @@ void write_target_file(const std::string& path, const std::vector<Target>& targe
     if (target.seed) item["seed"] = std::vector<double>(target.seed->begin(), target.seed->end());
     list.push_back(std::move(item));
   }
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write targets file '" + path + "'");
-  out << json{{"targets", std::move(list)}}.dump(2) << '\n';
-  if (!out) throw InputError("failed writing targets file '" + path + "'");
+  OutputFile out(path);
+  out.stream() << json{{"targets", std::move(list)}}.dump(2) << '\n';
+  out.commit();
 }
 
 }  // namespace screwik

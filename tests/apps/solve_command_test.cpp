@@ -1,9 +1,14 @@
 // `screwik solve`: the targets JSON in and out, the one-pose form, and its input errors. Every
 // converged answer is checked by screwik's FK against the target, never taken on the solver's word.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -165,6 +170,49 @@ TEST_F(SolveCommand, TraceAndOutputFileAreWrittenWhenAsked) {
     for (const char* field : {"iteration", "f", "err_rot", "err_pos", "time_us", "step"}) {
       EXPECT_TRUE(r.at("trace")[0].contains(field)) << field;
     }
+  }
+}
+
+// A run killed while it writes --output leaves the old file or the whole new one, never a torn
+// file: the results stream into a temporary file beside it, which replaces it once finished.
+TEST_F(SolveCommand, AKilledRunLeavesTheOldOutputOrTheWholeNewOne) {
+  std::vector<Eigen::Matrix4d> poses;
+  const std::filesystem::path dir = test_directory();
+  const std::filesystem::path targets = dir / "many.json", out = dir / "out.json";
+  constexpr int kTargets = 2000;
+  write_file(targets, reachable_targets(kTargets, poses).dump());
+  write_file(out, "old\n");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(SCREWIK_EXECUTABLE, "screwik", "solve", "--robot", "ur5", "--backend", "niccd",
+            "--targets", targets.c_str(), "--output", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // The run is under way once its temporary file is there (or, writing in place, once out.json
+  // has changed): kill it then.
+  const auto under_way = [&] {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.path().filename().string().starts_with(".out.tmp-")) return true;
+    }
+    return read_file(out) != "old\n";
+  };
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (under_way()) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      break;
+    }
+    ::usleep(1000);
+  }
+  const std::string text = read_file(out);
+  if (text != "old\n") {
+    ASSERT_TRUE(json::accept(text)) << "a torn file of " << text.size() << " bytes";
+    EXPECT_EQ(json::parse(text).at("results").size(), static_cast<std::size_t>(kTargets));
   }
 }
 
