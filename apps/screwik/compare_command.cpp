@@ -41,6 +41,7 @@ struct CompareOptions {
   RobotOption robot;
   std::string targets = "1000";
   std::string backends;
+  bool backends_given = false;  // else the defaults
   std::string start = "nominal";
   std::string tolerance = "standard";
   std::string goal = "pose";
@@ -80,6 +81,9 @@ std::vector<std::string> default_backends(GoalKind goal) {
 }
 
 std::vector<std::string> split_backends(const std::string& text) {
+  if (std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isspace(c); })) {
+    throw InputError("--backends: no backend given (leave the flag out for the defaults)");
+  }
   std::vector<std::string> names;
   std::size_t begin = 0;
   while (begin <= text.size()) {
@@ -95,9 +99,23 @@ std::vector<std::string> split_backends(const std::string& text) {
   return names;
 }
 
+// Whether --targets gives a count rather than a file: an integer, signed or not. A file of such a
+// name is written ./-5.
 bool is_count(const std::string& text) {
-  return !text.empty() && text.size() < 10 &&
-         std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+  const std::size_t digits = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+  return text.size() > digits && std::all_of(text.begin() + digits, text.end(),
+                                             [](unsigned char c) { return std::isdigit(c); });
+}
+
+// The count --targets gives; throws InputError unless it is from 1 to 10^9.
+int target_count(const std::string& text) {
+  const bool in_range = text[0] != '-' && text.size() - (text[0] == '+') <= 9;
+  const int count = in_range ? std::stoi(text) : 0;
+  if (count < 1) {
+    throw InputError("--targets: give a count from 1 to 999999999, or a targets file, got '" +
+                     text + "'");
+  }
+  return count;
 }
 
 int run_compare(const CompareOptions& options) {
@@ -112,7 +130,7 @@ int run_compare(const CompareOptions& options) {
 
   const GoalKind goal = *parse_goal_kind(options.goal);
   const std::vector<std::string> names =
-      options.backends.empty() ? default_backends(goal) : split_backends(options.backends);
+      options.backends_given ? split_backends(options.backends) : default_backends(goal);
   const std::vector<BackendSettings> chain_settings = settings_per_chain(settings, names);
   std::vector<Solver> solvers;
   for (std::size_t c = 0; c < names.size(); ++c) {
@@ -122,9 +140,8 @@ int run_compare(const CompareOptions& options) {
   std::vector<Target> targets;
   std::string targets_source = "random";
   if (is_count(options.targets)) {
-    const int count = std::stoi(options.targets);
-    if (count < 1) throw InputError("--targets: give a count of at least 1, or a targets file");
-    targets = random_targets(robot, count, options.solver.random_seed, start);
+    targets =
+        random_targets(robot, target_count(options.targets), options.solver.random_seed, start);
     const Eigen::Vector3d axis =
         options.axis.empty() ? Eigen::Vector3d::UnitZ() : parse_unit_vector(options.axis, "--axis");
     const std::optional<GoalKind> log_goal = options.log_goal.kind();
@@ -201,12 +218,13 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                    "a count N of random reachable targets FK(q), q uniform within limits; or a "
                    "targets file")
       ->capture_default_str();
-  command->add_option("--backends", options->backends,
-                      "comma-separated backends or chains a+b (default: " + default_solver_chain() +
-                          ", every native backend, nlopt-lbfgs, ceres-lm and kdl-nr-jl when "
-                          "built; kdl-lma instead of kdl-nr-jl for position, orientation and "
-                          "weighted goals, neither for axis and bounded goals; no coordinate "
-                          "descent for bounded and weighted goals)");
+  CLI::Option* backends = command->add_option(
+      "--backends", options->backends,
+      "comma-separated backends or chains a+b (default: " + default_solver_chain() +
+          ", every native backend, nlopt-lbfgs, ceres-lm and kdl-nr-jl when "
+          "built; kdl-lma instead of kdl-nr-jl for position, orientation and "
+          "weighted goals, neither for axis and bounded goals; no coordinate "
+          "descent for bounded and weighted goals)");
   command
       ->add_option("--goal", options->goal,
                    "the goal of the random targets, from FK(q): pose, position, orientation, "
@@ -237,7 +255,10 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   command->footer(
       "Defaults: --time-budget-ms 5, --max-restarts 1000 (the budget binds first). Success is "
       "decided by screwik's FK of the returned q and the joint limits.");
-  command->callback([options, &exit_code] { exit_code = run_compare(*options); });
+  command->callback([options, backends, &exit_code] {
+    options->backends_given = backends->count() > 0;
+    exit_code = run_compare(*options);
+  });
 }
 
 }  // namespace screwik::cli

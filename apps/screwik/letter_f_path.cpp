@@ -1,6 +1,7 @@
 #include "letter_f_path.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "screwik/error.hpp"
 
@@ -36,7 +37,15 @@ std::vector<TimedPose> letter_f_path(double rate_hz, double duration_s,
 
   Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
   pose.topLeftCorner<3, 3>() = Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();
-  const int samples = static_cast<int>(std::lround(duration_s * rate_hz)) + 1;
+  const double count = std::round(duration_s * rate_hz) + 1.0;
+  if (!(count <= kMaxLetterFPoses)) {
+    char message[160];
+    std::snprintf(message, sizeof message,
+                  "--rate-hz %g x --duration-s %g makes %.3g poses, more than the %d allowed",
+                  rate_hz, duration_s, count, kMaxLetterFPoses);
+    throw InputError(message);
+  }
+  const int samples = static_cast<int>(count);
   std::vector<TimedPose> path;
   path.reserve(samples);
   int segment = 0;

@@ -31,8 +31,12 @@ std::vector<Eigen::Vector3d> letter_f_corners_mm();
 // both ends.
 double quintic_timing(double tau);
 
+// The most poses letter_f_path makes: 100 times the paper's path (1 kHz for 200 s), whose
+// trajectory stays under 100 MB.
+inline constexpr int kMaxLetterFPoses = 200'001;
+
 // Samples t = 0, 1/rate, …, duration (duration·rate + 1 poses: 2001 for 20 s at 100 Hz).
-// Throws InputError for a non-positive rate or duration.
+// Throws InputError for a non-positive rate or duration, or for more than kMaxLetterFPoses poses.
 std::vector<TimedPose> letter_f_path(double rate_hz, double duration_s,
                                      double millimetres_to_model);
 

@@ -1,10 +1,10 @@
 #include "pose_path.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "screwik/error.hpp"
+#include "screwik/input_file.hpp"
 #include "target_pose.hpp"
 
 namespace screwik::cli {
@@ -22,18 +22,18 @@ std::string without_spaces(const std::string& text) {
 
 }  // namespace
 
-std::vector<TimedPose> read_pose_path_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--poses: cannot read '" + path + "'");
+std::vector<TimedPose> parse_pose_path_csv(std::string_view text, const std::string& source) {
+  std::istringstream in{std::string(text)};
   std::string line;
   if (!std::getline(in, line) || without_spaces(line) != kHeader) {
-    throw InputError("--poses " + path + ": line 1 must be the header '" + kHeader + "'");
+    throw InputError(source + ": line 1 must be the header '" + kHeader + "'");
   }
   std::vector<TimedPose> poses;
   for (int number = 2; std::getline(in, line); ++number) {
-    const std::string where = "--poses " + path + ": line " + std::to_string(number);
+    const std::string where = source + ": line " + std::to_string(number);
     if (without_spaces(line).empty()) continue;
     std::vector<double> values;
+    std::string time;  // the first field as written
     std::stringstream fields(line);
     std::string field;
     while (std::getline(fields, field, ',')) {
@@ -48,6 +48,7 @@ std::vector<TimedPose> read_pose_path_csv(const std::string& path) {
       if (text.empty() || used != text.size() || !std::isfinite(value)) {
         throw InputError(where + ": '" + field + "' is not a finite number");
       }
+      if (values.empty()) time = text;
       values.push_back(value);
     }
     if (values.size() != 8) {
@@ -55,7 +56,11 @@ std::vector<TimedPose> read_pose_path_csv(const std::string& path) {
                        std::to_string(values.size()));
     }
     if (!poses.empty() && values[0] <= poses.back().t) {
-      throw InputError(where + ": time " + field + " does not increase");
+      std::ostringstream previous;
+      previous.precision(17);
+      previous << poses.back().t;
+      throw InputError(where + ": time " + time +
+                       " does not increase (the pose before has t = " + previous.str() + ")");
     }
     try {
       const std::vector<double> pose(values.begin() + 1, values.end());
@@ -64,8 +69,12 @@ std::vector<TimedPose> read_pose_path_csv(const std::string& path) {
       throw InputError(where + ": " + e.what());
     }
   }
-  if (poses.size() < 2) throw InputError("--poses " + path + ": needs at least two poses");
+  if (poses.size() < 2) throw InputError(source + ": needs at least two poses");
   return poses;
+}
+
+std::vector<TimedPose> read_pose_path_csv(const std::string& path) {
+  return parse_pose_path_csv(read_input_file<InputError>(path, "--poses file"), "--poses " + path);
 }
 
 }  // namespace screwik::cli

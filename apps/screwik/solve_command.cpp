@@ -302,6 +302,8 @@ int run_solve(const SolveCommandOptions& options) {
   };
   if (one_off) {
     solve(file.targets.front());
+    // A goal or seed the chain cannot take has no answer to print: its reason is the error.
+    if (result.status == SolveStatus::kInvalidInput) throw InputError(result.message);
     print_readable(robot, solver.name(), goal, result, workspace->found_solutions(), options.all);
     if (!options.output.empty()) {
       ResultsWriter writer(options.output, robot.name(), solver.name());
@@ -373,8 +375,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       std::to_string(SolverOptions{}.max_restarts) +
       " restarts, no time budget (--select other than first and --all: " +
       std::to_string(static_cast<int>(kDefaultSearchBudgetMs)) +
-      " ms). Exit status 3 when --pose is not reached; with --targets 0 even when a target is "
-      "not reached: each result has its status.");
+      " ms). Exit status 3 when --pose or --position is not reached, 1 when the backend cannot "
+      "take its goal; with --targets 0 even when a target is not reached: each result has its "
+      "status.");
   command->callback([options, &exit_code] { exit_code = run_solve(*options); });
 }
 

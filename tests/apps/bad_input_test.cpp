@@ -51,6 +51,12 @@ struct BadInput {
 
 void PrintTo(const BadInput& c, std::ostream* out) { *out << c.name; }
 
+std::string repeated(const std::string& text, int times) {
+  std::string out;
+  for (int i = 0; i < times; ++i) out += text;
+  return out;
+}
+
 const std::string kBinary("\x00\xff\xfe\x01{\x80\"targets\x00", 14);
 
 std::vector<BadInput> cases() {
@@ -141,6 +147,18 @@ std::vector<BadInput> cases() {
        {"fk", "--robot", "@/m.json", "--q", "0"},
        1,
        {"m.json", "j1"}},
+      {"model_duplicate_joint_name",
+       {{"m.json", model(R"([{"name": "j1", "type": "revolute", "omega": [0,0,1], "v": [0,0,0]},
+                  {"name": "j1", "type": "prismatic", "v": [0,0,1]}])",
+                         kHome)}},
+       fk_model("m.json"),
+       1,
+       {"m.json", "joint 2 ('j1')", "unique"}},
+      {"model_nested_too_deep",
+       {{"m.json", model(std::string(300, '[') + std::string(300, ']'), kHome)}},
+       fk_model("m.json"),
+       1,
+       {"m.json", "nested deeper than 256"}},
       {"model_directory", {}, {"fk", "--robot", "@", "--q", "0"}, 1, {"cannot"}},
       {"model_missing", {}, fk_model("absent.json"), 1, {"absent.json"}},
       {"robot_unknown_name", {}, {"fk", "--robot", "nosuch", "--q", "0"}, 1, {"nosuch"}},
@@ -165,6 +183,13 @@ std::vector<BadInput> cases() {
        {"fk", "--robot", "@/r.urdf", "--q", "0 0"},
        1,
        {"r.urdf", "bc"}},
+      // 350 KB of nesting: tinyxml's recursive parse overflowed the stack.
+      {"urdf_nested_too_deep",
+       {{"r.urdf",
+         "<robot name=\"d\">" + repeated("<a>", 50000) + repeated("</a>", 50000) + "</robot>"}},
+       {"fk", "--robot", "@/r.urdf", "--q", "0"},
+       1,
+       {"r.urdf", "line 1", "nested deeper than 128"}},
       {"urdf_binary",
        {{"r.urdf", kBinary}},
        {"fk", "--robot", "@/r.urdf", "--q", "0"},
@@ -214,6 +239,25 @@ std::vector<BadInput> cases() {
        solve_targets("t.json"),
        1,
        {"t.json", "targets"}},
+      // 120 KB of nesting: dumping it into the error message overflowed the stack.
+      {"targets_nested_too_deep",
+       {{"t.json", R"({"targets":[{"position":[1,2,3],"goal":)" + std::string(60000, '[') +
+                       std::string(60000, ']') + "}]}"}},
+       solve_targets("t.json"),
+       1,
+       {"t.json", "target 1", "nested deeper than 256"}},
+      // Read up to the limit, then refused (it was read until the memory ran out).
+      {"targets_dev_zero",
+       {},
+       {"solve", "--robot", "ur5", "--targets", "/dev/zero"},
+       1,
+       {"/dev/zero", "more than the limit of 67108864 bytes", "--max-input-mb"}},
+      {"targets_over_max_input_mb",
+       {{"t.json", targets(R"({"pose": )" + kPose + "}")}},
+       {"solve", "--robot", "ur5", "--targets", "@/t.json", "--max-input-mb", "0.00001"},
+       1,
+       {"t.json", "bytes, more than the limit of 11 bytes"}},
+      {"max_input_mb_nan", {}, with({"--max-input-mb", "nan"}), 2, {"--max-input-mb"}},
       {"targets_directory", {}, {"solve", "--robot", "ur5", "--targets", "@"}, 1, {"cannot"}},
       {"targets_missing", {}, solve_targets("absent.json"), 1, {"absent.json"}},
 
@@ -270,6 +314,30 @@ std::vector<BadInput> cases() {
       {"fk_q_length", {}, {"fk", "--robot", "ur5", "--q", "0 0"}, 1, {"--q", "6"}},
       {"fk_q_nan", {}, {"fk", "--robot", "ur5", "--q", "0 0 0 0 0 nan"}, 1, {"--q"}},
       {"compare_no_targets", {}, {"compare", "--robot", "ur5", "--targets", "0"}, 1, {"--targets"}},
+      {"compare_negative_targets",
+       {},
+       {"compare", "--robot", "ur5", "--targets", "-5"},
+       1,
+       {"--targets", "count", "'-5'"}},
+      {"compare_no_backends",
+       {},
+       {"compare", "--robot", "ur5", "--targets", "1", "--backends", ""},
+       1,
+       {"--backends", "no backend"}},
+
+      // --- Goals a backend cannot take: the reason, not a NaN answer "not reached". ---
+      {"goal_bounded_for_ccd",
+       {},
+       with({"--backend", "ccd", "--bounds", "1 1 1 0.1 0.1 0.1"}),
+       1,
+       {"ccd", "'bounded' goal"}},
+
+      // --- Trajectories. ---
+      {"trajectory_too_many_poses",
+       {},
+       {"trajectory", "--robot", "ur5", "--rate-hz", "1e9", "--duration-s", "1e9", "--out", "@"},
+       1,
+       {"--rate-hz", "--duration-s", "1e+18 poses", "200001"}},
   };
 }
 

@@ -339,6 +339,19 @@ TEST_F(SolveCommand, PoseNotReachedExitsWithThree) {
   EXPECT_NE(run.out.find("--q"), std::string::npos) << "the best answer is still printed";
 }
 
+// A goal the chain cannot take is an input error with the backend's reason, as Python's
+// ValueError, not a NaN answer "not reached" (exit 3).
+TEST_F(SolveCommand, AGoalTheBackendCannotTakeExitsWithOneAndItsReason) {
+  if (!BackendRegistry::global().contains("kdl-nr-jl")) GTEST_SKIP() << "KDL not built";
+  const ProcessResult run = run_screwik(
+      {"solve", "--robot", "ur5", "--backend", "kdl-nr-jl", "--position", "400 200 300"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  ASSERT_EQ(lines_of(run.err).size(), 1u) << run.err;
+  EXPECT_NE(run.err.find("kdl-nr-jl"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("'position' goal"), std::string::npos) << run.err;
+}
+
 // --tol-angle A is the bound Err_R ≤ 2√2 sin(A/2): the same solve as that --tol-rot, and a
 // result within it.
 TEST_F(SolveCommand, AngleToleranceIsTheRotationBoundOfThatAngle) {

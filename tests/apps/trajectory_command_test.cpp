@@ -253,6 +253,9 @@ TEST_F(TrajectoryCommand, MalformedPosesFilesAreClearErrors) {
       {"x,y,z\n1,2,3\n", "header"},
       {"t,x,y,z,qw,qx,qy,qz\n0,1,2,3,1,0,0\n1,1,2,3,1,0,0,0\n", "expected 8 values"},
       {"t,x,y,z,qw,qx,qy,qz\n0,1,2,3,1,0,0,0\n0,1,2,3,1,0,0,0\n", "does not increase"},
+      // The time is named, not the line's last field.
+      {"t,x,y,z,qw,qx,qy,qz\n1,1,2,3,1,0,0,0\n0.5,1,2,3,1,0,0,0\n",
+       "line 3: time 0.5 does not increase (the pose before has t = 1)"},
       {"t,x,y,z,qw,qx,qy,qz\n0,1,2,abc,1,0,0,0\n1,1,2,3,1,0,0,0\n", "not a finite number"},
       {"t,x,y,z,qw,qx,qy,qz\n0,1,2,3,2,0,0,0\n1,1,2,3,1,0,0,0\n", "line 2"}};
   for (const auto& [text, message] : cases) {
