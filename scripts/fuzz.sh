@@ -3,10 +3,10 @@
 # for a bounded time from its seed corpus:
 #   bash scripts/fuzz.sh [SECONDS] [BUILD_DIR] [TARGET…]
 # SECONDS defaults to 60 a target, BUILD_DIR to build-fuzz under the repository root, the targets
-# to all of them (model_json target_file urdf cli_parsers). New inputs go to BUILD_DIR/corpus/,
+# to all of them (model_json target_file urdf cli_parsers trajectory_csv). New inputs go to BUILD_DIR/corpus/,
 # never into the repository; a finding (crash, leak, UB, uncaught exception, timeout) leaves its
-# input in BUILD_DIR/findings/ and makes this script fail. Extra libFuzzer flags:
-# FUZZ_FLAGS="-max_len=8192".
+# input in BUILD_DIR/findings/ and makes this script fail. The file readers' inputs go up to 1 MiB
+# (-max_len). Extra libFuzzer flags, which come after it: FUZZ_FLAGS="-max_len=8192".
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-60}
@@ -14,7 +14,7 @@ build=${2:-$root/build-fuzz}
 shift $(($# < 2 ? $# : 2))
 targets=("$@")
 if [[ ${#targets[@]} -eq 0 ]]; then
-  targets=(model_json target_file urdf cli_parsers)
+  targets=(model_json target_file urdf cli_parsers trajectory_csv)
 fi
 
 launcher=()
@@ -42,8 +42,13 @@ mkdir -p "$build/findings"
 for target in "${targets[@]}"; do
   mkdir -p "$build/corpus/$target"
   echo "fuzz_$target: ${seconds} s"
-  # shellcheck disable=SC2086  # FUZZ_FLAGS is a list of flags
+  # The file readers get inputs up to 1 MiB (without -max_len, libFuzzer stays near its 4096-byte
+  # default): deep nesting and long texts are what large files bring. Command-line values stay
+  # short.
+  max_len=-max_len=1048576
+  if [[ $target == cli_parsers ]]; then max_len=; fi
+  # shellcheck disable=SC2086  # FUZZ_FLAGS is a list of flags; an empty max_len is none
   "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$build/findings/$target-" ${FUZZ_FLAGS:-} \
+    -print_final_stats=1 -artifact_prefix="$build/findings/$target-" $max_len ${FUZZ_FLAGS:-} \
     "$build/corpus/$target" "$root/tests/fuzz/corpus/$target"
 done

@@ -18,8 +18,11 @@ set(urdf_libraries screwik::models)
 set(cli_parsers_sources cli_parsers_fuzzer.cpp ${app_dir}/number_list.cpp
   ${app_dir}/target_pose.cpp ${app_dir}/solver_flags.cpp ${app_dir}/log_goal_flags.cpp)
 set(cli_parsers_libraries screwik::backends screwik::models CLI11::CLI11)
+set(trajectory_csv_sources trajectory_csv_fuzzer.cpp ${app_dir}/pose_path.cpp
+  ${app_dir}/target_pose.cpp)
+set(trajectory_csv_libraries screwik::models)
 
-foreach(target model_json target_file urdf cli_parsers)
+foreach(target model_json target_file urdf cli_parsers trajectory_csv)
   set(executables "")
   if(SCREWIK_BUILD_TESTS)
     add_executable(fuzz_replay_${target} ${${target}_sources} corpus_replay_main.cpp)
