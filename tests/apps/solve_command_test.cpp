@@ -182,6 +182,11 @@ TEST_F(SolveCommand, AKilledRunLeavesTheOldOutputOrTheWholeNewOne) {
   constexpr int kTargets = 2000;
   write_file(targets, reachable_targets(kTargets, poses).dump());
   write_file(out, "old\n");
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().starts_with(".out.tmp-")) {
+      std::filesystem::remove(entry.path());  // left by an earlier run of this test
+    }
+  }
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -192,11 +197,13 @@ TEST_F(SolveCommand, AKilledRunLeavesTheOldOutputOrTheWholeNewOne) {
             "--targets", targets.c_str(), "--output", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // The run is under way once its temporary file is there (or, writing in place, once out.json
-  // has changed): kill it then.
+  // Kill it once it has written part of its results: into its temporary file, or (writing in
+  // place) into out.json.
   const auto under_way = [&] {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-      if (entry.path().filename().string().starts_with(".out.tmp-")) return true;
+      if (entry.path().filename().string().starts_with(".out.tmp-") && entry.file_size() > 0) {
+        return true;
+      }
     }
     return read_file(out) != "old\n";
   };
