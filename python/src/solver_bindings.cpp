@@ -641,7 +641,7 @@ void bind_solver(py::module_& m) {
                     "(N, dof) joint velocities: central differences, one-sided at the ends.")
       .def_readonly("acceleration", &TrajectoryResult::acceleration,
                     "(N, dof) joint accelerations: second differences on the path's times (the "
-                    "ends repeat their neighbour's).")
+                    "ends repeat their neighbour's; zero for a path of two poses).")
       .def_readonly("achieved_position", &TrajectoryResult::achieved_position,
                     "(N, 3) array of the tool positions FK(q), to draw beside the desired path.")
       .def_readonly("err_rot", &TrajectoryResult::err_rot, "(N,) array of Err_R.")
