@@ -10,6 +10,15 @@ namespace {
 
 using nlohmann::json;
 
+// `text` cut to `max_chars` and "..." when longer; never inside a UTF-8 character.
+std::string cut_short(std::string text, std::size_t max_chars) {
+  if (text.size() <= max_chars) return text;
+  std::size_t cut = max_chars;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  text.resize(cut);
+  return text + "...";
+}
+
 // nlohmann's DOM builder, keeping the path of the value being read, so that a value the parser
 // rejects (1e400, which no double holds, or a syntax error) is reported with the item and field.
 class LocatingParser {
@@ -176,9 +185,11 @@ LocatedJson parse_located_json(std::string_view text, std::string_view list_key,
   } catch (const json::exception& e) {
     // Error 406 is a number too large for a double (it would be ±inf): name its field. A syntax
     // error may lie after the field last read, so it gets the item and nlohmann's line/column.
+    // nlohmann quotes the token it read last, however long: its message is cut short.
+    const std::string what = cut_short(e.what(), 200);
     out.error = e.id == 406 ? "'" + parser.field() + "': a number out of the range of a double (" +
-                                  e.what() + "); numbers must be finite"
-                            : std::string("not valid JSON: ") + e.what();
+                                  what + "); numbers must be finite"
+                            : "not valid JSON: " + what;
   }
   if (!out.error.empty()) {
     out.item = parser.where();
@@ -224,14 +235,7 @@ std::string json_excerpt(const json& value, std::size_t max_chars) {
     pending = &*top.next;
     ++top.next;
   }
-  if (out.size() > max_chars) {
-    // Cut before a UTF-8 continuation byte, never inside a character.
-    std::size_t cut = max_chars;
-    while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xC0) == 0x80) --cut;
-    out.resize(cut);
-    out += "...";
-  }
-  return out;
+  return cut_short(std::move(out), max_chars);
 }
 
 }  // namespace screwik

@@ -331,7 +331,14 @@ TEST(TargetFile, ValuesQuotedInErrorsAreCutShort) {
   const std::string message = read_error(path, robot);
   EXPECT_THAT(message, AllOf(HasSubstr("bounds_frame"), HasSubstr("[0,0,0"), HasSubstr("...")));
   EXPECT_LT(message.size(), 300u);
+  // nlohmann's own message quotes the token it stopped in: an unterminated string, 100 KB long.
+  const std::string unterminated =
+      file_with("unterminated.json", R"({"targets": ")" + std::string(100000, 'a'));
+  const std::string syntax = read_error(unterminated, robot);
+  EXPECT_THAT(syntax, AllOf(HasSubstr("not valid JSON"), HasSubstr("aaaa...")));
+  EXPECT_LT(syntax.size(), 500u);
   std::filesystem::remove(path);
+  std::filesystem::remove(unterminated);
 }
 
 TEST(TargetFile, MissingFileIsAnInputErrorNamingIt) {
