@@ -107,7 +107,7 @@ bool is_count(const std::string& text) {
                                              [](unsigned char c) { return std::isdigit(c); });
 }
 
-// The count --targets gives; throws InputError unless it is from 1 to 10^9.
+// The count --targets gives; throws InputError unless it is from 1 to 999,999,999.
 int target_count(const std::string& text) {
   const bool in_range = text[0] != '-' && text.size() - (text[0] == '+') <= 9;
   const int count = in_range ? std::stoi(text) : 0;
