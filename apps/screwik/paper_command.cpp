@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 
@@ -15,6 +14,7 @@
 #include "screwik/backends.hpp"
 #include "screwik/error.hpp"
 #include "screwik/model_file.hpp"
+#include "screwik/output_file.hpp"
 #include "screwik/registry.hpp"
 #include "solver_flags.hpp"
 #include "trajectory_csv.hpp"
@@ -132,9 +132,9 @@ int run_paper(const PaperOptions& options) {
       solve_trajectory(ur5, letter_f_path(100.0, 20.0, 1.0), niccd, sim4,
                        ur5.nominal_configuration(), TrackingOptions{.near_restarts = 0});
   {
-    std::ofstream out(file("sim4_trajectory.csv"));
-    write_trajectory_csv(ur5, simulation4, out);
-    if (!out) throw InputError("failed writing " + file("sim4_trajectory.csv"));
+    OutputFile out(file("sim4_trajectory.csv"));
+    write_trajectory_csv(ur5, simulation4, out.stream());
+    out.commit();
   }
 
   // Simulation V: UR5 from Θ_in2, CCD, ICCD and NICCD (Figures 7–9), to the Simulation III
@@ -149,7 +149,8 @@ int run_paper(const PaperOptions& options) {
       traced_solves({ur5_in2}, {"ccd", "iccd", "niccd"}, sim5);
   write_traces_csv(simulation5, file("sim5_traces.csv"));
 
-  std::ofstream md(file("report.md"));
+  OutputFile report(file("report.md"));
+  std::ostream& md = report.stream();
   char line[512];
   md << "# screwik: the NICCD paper's Section 4, reproduced\n\n"
      << "Machine: " << machine_description() << " (" << build_type() << " build). "
@@ -230,8 +231,7 @@ int run_paper(const PaperOptions& options) {
   md << line << "| NICCD steps | " << steps << " | iccd, iccd, newton, newton |\n"
      << "\n(−1: not converged within the iteration limit.) Data: sim5_traces.csv; figures "
         "sim5_iterations, sim5_time, sim5_steps.\n";
-  md.close();
-  if (!md) throw InputError("failed writing " + file("report.md"));
+  report.commit();
 
   std::printf(
       "wrote %s/{sim1_traces,sim2_traces,sim3_success,sim4_trajectory,sim5_traces}.csv "

@@ -1,29 +1,16 @@
 #include "paper_simulations.hpp"
 
-#include <fstream>
-
 #include "progress_bar.hpp"
 #include "screwik/backends.hpp"
 #include "screwik/comparison.hpp"
-#include "screwik/error.hpp"
 #include "screwik/length_unit.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/objective.hpp"
+#include "screwik/output_file.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/random_targets.hpp"
 
 namespace screwik::cli {
-namespace {
-
-std::ofstream open_csv(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError("cannot write " + path);
-  out.precision(17);
-  return out;
-}
-
-}  // namespace
-
 std::vector<TracedSolve> traced_solves(const std::vector<PaperCase>& cases,
                                        const std::vector<std::string>& backends,
                                        const RunOptions& options) {
@@ -45,7 +32,9 @@ std::vector<TracedSolve> traced_solves(const std::vector<PaperCase>& cases,
 }
 
 void write_traces_csv(const std::vector<TracedSolve>& solves, const std::string& path) {
-  std::ofstream out = open_csv(path);
+  OutputFile file(path);
+  std::ostream& out = file.stream();
+  out.precision(17);
   out << "robot,start,backend,iteration,time_us,f,err_rot,err_pos,step\n";
   for (const TracedSolve& solve : solves) {
     for (const TraceEntry& entry : solve.result.trace) {
@@ -54,7 +43,7 @@ void write_traces_csv(const std::vector<TracedSolve>& solves, const std::string&
           << entry.err_pos << ',' << to_string(entry.step) << '\n';
     }
   }
-  if (!out) throw InputError("failed writing " + path);
+  file.commit();
 }
 
 std::vector<SuccessRate> success_rates(const std::vector<std::string>& robots,
@@ -93,14 +82,16 @@ std::vector<SuccessRate> success_rates(const std::vector<std::string>& robots,
 }
 
 void write_success_csv(const std::vector<SuccessRate>& rates, const std::string& path) {
-  std::ofstream out = open_csv(path);
+  OutputFile file(path);
+  std::ostream& out = file.stream();
+  out.precision(17);
   out << "robot,backend,targets,successes,success_rate,mean_time_us,median_time_us\n";
   for (const SuccessRate& rate : rates) {
     out << rate.robot << ',' << rate.backend << ',' << rate.targets << ',' << rate.successes << ','
         << static_cast<double>(rate.successes) / rate.targets << ',' << rate.mean_time_us << ','
         << rate.median_time_us << '\n';
   }
-  if (!out) throw InputError("failed writing " + path);
+  file.commit();
 }
 
 }  // namespace screwik::cli
