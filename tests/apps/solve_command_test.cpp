@@ -1,10 +1,15 @@
 // `screwik solve`: the targets JSON in and out, the one-pose form, and its input errors. Every
 // converged answer is checked by screwik's FK against the target, never taken on the solver's word.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
@@ -179,6 +184,56 @@ TEST_F(SolveCommand, TraceAndOutputFileAreWrittenWhenAsked) {
   }
 }
 
+// A run killed while it writes --output leaves the old file or the whole new one, never a torn
+// file: the results stream into a temporary file beside it, which replaces it once finished.
+TEST_F(SolveCommand, AKilledRunLeavesTheOldOutputOrTheWholeNewOne) {
+  std::vector<Eigen::Matrix4d> poses;
+  const std::filesystem::path dir = test_directory();
+  const std::filesystem::path targets = dir / "many.json", out = dir / "out.json";
+  constexpr int kTargets = 2000;
+  write_file(targets, reachable_targets(kTargets, poses).dump());
+  write_file(out, "old\n");
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().starts_with(".out.tmp-")) {
+      std::filesystem::remove(entry.path());  // left by an earlier run of this test
+    }
+  }
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(SCREWIK_EXECUTABLE, "screwik", "solve", "--robot", "ur5", "--backend", "niccd",
+            "--targets", targets.c_str(), "--output", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Kill it once it has written part of its results: into its temporary file, or (writing in
+  // place) into out.json.
+  const auto under_way = [&] {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.path().filename().string().starts_with(".out.tmp-") && entry.file_size() > 0) {
+        return true;
+      }
+    }
+    return read_file(out) != "old\n";
+  };
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (under_way()) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      break;
+    }
+    ::usleep(1000);
+  }
+  const std::string text = read_file(out);
+  if (text != "old\n") {
+    ASSERT_TRUE(json::accept(text)) << "a torn file of " << text.size() << " bytes";
+    EXPECT_EQ(json::parse(text).at("results").size(), static_cast<std::size_t>(kTargets));
+  }
+}
+
 TEST_F(SolveCommand, MalformedTargetsFilesFailWithOneLineNamingTheProblem) {
   const std::filesystem::path dir = test_directory();
   const json good_pose = pose_json(forward_kinematics(robot_, Eigen::VectorXd::Zero(6)));
@@ -297,6 +352,19 @@ TEST_F(SolveCommand, PoseNotReachedExitsWithThree) {
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_EQ(run.out.find("converged"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("--q"), std::string::npos) << "the best answer is still printed";
+}
+
+// A goal the chain cannot take is an input error with the backend's reason, as Python's
+// ValueError, not a NaN answer "not reached" (exit 3).
+TEST_F(SolveCommand, AGoalTheBackendCannotTakeExitsWithOneAndItsReason) {
+  if (!BackendRegistry::global().contains("kdl-nr-jl")) GTEST_SKIP() << "KDL not built";
+  const ProcessResult run = run_screwik(
+      {"solve", "--robot", "ur5", "--backend", "kdl-nr-jl", "--position", "400 200 300"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  ASSERT_EQ(lines_of(run.err).size(), 1u) << run.err;
+  EXPECT_NE(run.err.find("kdl-nr-jl"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("'position' goal"), std::string::npos) << run.err;
 }
 
 // --tol-angle A is the bound Err_R ≤ 2√2 sin(A/2): the same solve as that --tol-rot, and a
