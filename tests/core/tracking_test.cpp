@@ -51,6 +51,7 @@ struct Line {
   const char* name;
   Eigen::Vector3d direction;
   int reachable;  // the points the closed form reaches, as the issue counted them
+  int points;     // the first points of the issue's 101, 2 mm apart: the reachable ones and 5 more
 };
 
 class UrLineTracking : public ::testing::TestWithParam<std::string> {};
@@ -58,17 +59,19 @@ class UrLineTracking : public ::testing::TestWithParam<std::string> {};
 // The issue's lines: 0.2 m in −z and in −y from Θ = 0.3 (101 points), where a warm-started lm
 // without restarts converged on 11 of 55 and 27 of 61 of the points the closed form reaches. The
 // start branch ends there (its shoulder can no longer reach the line): the tracker must go on,
-// on another branch, and report that change at the point where the start branch ended.
+// on another branch, and report that change at the point where the start branch ended. The lines
+// stop 5 points past the reachable ones: each point beyond spends every restart in vain.
 TEST_P(UrLineTracking, ConvergesWhereTheClosedFormDoesAndStaysOnTheStartBranch) {
   if (!BackendRegistry::global().contains(GetParam())) GTEST_SKIP() << GetParam();
   const test::UrGeometry geometry = test::ur5_geometry();
   const Robot robot = test::ur_robot(geometry);
   const Solver solver = make_solver(GetParam());
   const Eigen::VectorXd start = Eigen::VectorXd::Constant(6, 0.3);
-  for (const Line& line :
-       {Line{"-z", -Eigen::Vector3d::UnitZ(), 55}, Line{"-y", -Eigen::Vector3d::UnitY(), 61}}) {
+  for (const Line& line : {Line{"-z", -Eigen::Vector3d::UnitZ(), 55, 60},
+                           Line{"-y", -Eigen::Vector3d::UnitY(), 61, 66}}) {
     SCOPED_TRACE(line.name);
-    const std::vector<TimedPose> path = line_from(robot, start, line.direction, 0.2, 101);
+    const std::vector<TimedPose> path =
+        line_from(robot, start, line.direction, 0.002 * (line.points - 1), line.points);
     const Trajectory trajectory =
         solve_trajectory(robot, path, solver, restart_bound(), start, TrackingOptions{});
 
