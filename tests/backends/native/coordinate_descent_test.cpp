@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -26,15 +27,30 @@ double value_along(const Objective& objective, Eigen::VectorXd q, int j, double 
   return objective.value(q, ws);
 }
 
-// The lowest f on a grid of 20,000 points over the joint's range.
+// The lowest f on a grid of 20,000 intervals over the joint's range, searched coarse to fine: f
+// along one joint is a trigonometric polynomial of degree 2 (a quadratic for a prismatic joint),
+// whose valleys are far wider than every 10th point's spacing, so the grid is scanned at every 10th
+// point and then at every point within 10 of the best of those.
 double dense_scan_minimum(const Objective& objective, const Eigen::VectorXd& q, int j,
                           Workspace& ws) {
   const Joint& joint = objective.robot().joint(j);
   const double lo = joint.has_limits ? joint.lower : -kPi;
   const double hi = joint.has_limits ? joint.upper : kPi;
+  constexpr int kPoints = 20000, kCoarse = 10;
+  const auto at = [&](int k) {
+    return value_along(objective, q, j, lo + (hi - lo) * k / kPoints, ws);
+  };
   double best = std::numeric_limits<double>::infinity();
-  for (int k = 0; k <= 20000; ++k) {
-    best = std::min(best, value_along(objective, q, j, lo + (hi - lo) * k / 20000.0, ws));
+  int best_k = 0;
+  for (int k = 0; k <= kPoints; k += kCoarse) {
+    const double f = at(k);
+    if (f < best) {
+      best = f;
+      best_k = k;
+    }
+  }
+  for (int k = std::max(0, best_k - kCoarse); k <= std::min(kPoints, best_k + kCoarse); ++k) {
+    best = std::min(best, at(k));
   }
   return best;
 }
