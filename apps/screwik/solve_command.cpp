@@ -1,10 +1,10 @@
 // `screwik solve`: inverse kinematics for a targets file (JSON in, JSON out) or for one pose given
 // on the command line (a readable answer).
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 
 #include "commands.hpp"
@@ -18,6 +18,7 @@
 #include "screwik/error.hpp"
 #include "screwik/goal.hpp"
 #include "screwik/objective.hpp"
+#include "screwik/output_file.hpp"
 #include "screwik/target_file.hpp"
 #include "solver_flags.hpp"
 #include "target_pose.hpp"
@@ -36,6 +37,7 @@ struct SolveCommandOptions {
   std::string axis;
   std::string direction;
   std::string seed;
+  std::string consistency_limits;
   std::string backend = default_solver_chain();
   std::string output;
   bool trace = false;
@@ -70,7 +72,9 @@ json result_to_json(const SolveResult& result, GoalKind goal, bool with_trace) {
               {"message", result.message},
               {"selected_by", to_string(result.selected_by)},
               {"solutions_seen", result.solutions_seen},
-              {"posture_steps", result.posture_steps}};
+              {"posture_steps", result.posture_steps},
+              {"rejected_by_accept", result.rejected_by_accept},
+              {"rejected_by_limits", result.rejected_by_limits}};
   out["goal"] = to_string(goal);
   if (with_trace) {
     json trace = json::array();
@@ -110,6 +114,11 @@ void print_readable(const Robot& robot, const std::string& solver, GoalKind goal
   if (result.posture_steps > 0) {
     std::printf("  posture: %d null-space step(s) kept\n", result.posture_steps);
   }
+  if (result.rejected_by_limits > 0 || result.rejected_by_accept > 0) {
+    std::printf(
+        "  refused: %d converged candidate(s) outside the consistency limits, %d by accept\n",
+        result.rejected_by_limits, result.rejected_by_accept);
+  }
   std::printf("  Err_R = %.3g (an angle of %.3g rad), Err_P = %.3g %s\n", result.err_rot,
               goal_angle(goal, result.err_rot), result.err_pos, unit.c_str());
   for (int i = 0; i < result.q.size() && i < robot.dof(); ++i) {
@@ -128,16 +137,16 @@ void print_readable(const Robot& robot, const std::string& solver, GoalKind goal
 
 // Writes {"backend": …, "results": [ … ], "robot": …} one result at a time (a line each), so that
 // a run over a million targets never holds all its results; the keys come in the order
-// nlohmann's dump gives them.
+// nlohmann's dump gives them. A file is streamed into its temporary file (OutputFile), which
+// replaces `path` only once finished.
 class ResultsWriter {
  public:
   // To `path`, or to stdout when it is empty.
   ResultsWriter(const std::string& path, const std::string& robot, const std::string& backend)
-      : path_(path), robot_(robot) {
+      : robot_(robot) {
     if (!path.empty()) {
-      file_.open(path);
-      if (!file_) throw InputError("cannot write --output file '" + path + "'");
-      out_ = &file_;
+      file_.emplace(path);
+      out_ = &file_->stream();
     }
     *out_ << "{\n  \"backend\": " << json(backend).dump() << ",\n  \"results\": [";
   }
@@ -149,14 +158,16 @@ class ResultsWriter {
 
   void finish() {
     *out_ << "\n  ],\n  \"robot\": " << json(robot_).dump() << "\n}\n";
-    out_->flush();
-    if (!*out_) throw InputError("failed writing --output file '" + path_ + "'");
+    if (file_) {
+      file_->commit();
+    } else if (!out_->flush()) {
+      throw InputError("failed writing the results to stdout");
+    }
   }
 
  private:
-  std::ofstream file_;
+  std::optional<OutputFile> file_;
   std::ostream* out_ = &std::cout;
-  std::string path_;
   std::string robot_;
   bool first_ = true;
 };
@@ -261,6 +272,15 @@ int run_solve(const SolveCommandOptions& options) {
   SolverOptions solver_options = options.solver.options(SolverOptions{}.tol_rot, std::nullopt);
   solver_options.record_trace = options.trace;
   solver_options.posture = options.posture.options(robot);
+  if (!options.consistency_limits.empty()) {
+    const std::vector<double> limits = parse_number_list(
+        options.consistency_limits, "--consistency-limits", Infinities::kAccepted);
+    solver_options.consistency_limits =
+        Eigen::Map<const Eigen::VectorXd>(limits.data(), static_cast<Eigen::Index>(limits.size()));
+    const std::string problem =
+        consistency_limits_problem(robot, solver_options.consistency_limits);
+    if (!problem.empty()) throw InputError("--consistency-limits: " + problem);
+  }
   const Solver solver =
       make_checked_solver(options.backend, robot, options.solver.backend_settings());
 
@@ -299,6 +319,8 @@ int run_solve(const SolveCommandOptions& options) {
   };
   if (one_off) {
     solve(file.targets.front());
+    // A goal or seed the chain cannot take has no answer to print: its reason is the error.
+    if (result.status == SolveStatus::kInvalidInput) throw InputError(result.message);
     print_readable(robot, solver.name(), goal, result, workspace->found_solutions(), options.all);
     if (!options.output.empty()) {
       ResultsWriter writer(options.output, robot.name(), solver.name());
@@ -351,6 +373,10 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   command->add_option("--seed", options->seed,
                       "with --pose: the initial guess \"q1 ... qn\" (default: mid-limits, 0 for "
                       "continuous joints)");
+  command->add_option("--consistency-limits", options->consistency_limits,
+                      "bounds \"c1 ... cn\" >= 0 on |q - seed| per joint (rad, model units for "
+                      "prismatic joints; inf: free): restarts are drawn within them and solutions "
+                      "outside them refused (status rejected when all are)");
   command
       ->add_option("--backend", options->backend,
                    "a backend or a fallback chain a+b+c (see `screwik backends`)")
@@ -370,8 +396,9 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       std::to_string(SolverOptions{}.max_restarts) +
       " restarts, no time budget (--select other than first and --all: " +
       std::to_string(static_cast<int>(kDefaultSearchBudgetMs)) +
-      " ms). Exit status 3 when --pose is not reached; with --targets 0 even when a target is "
-      "not reached: each result has its status.");
+      " ms). Exit status 3 when --pose or --position is not reached (status time_limit, stopped, "
+      "rejected, …), 1 when the backend cannot take its goal; with --targets 0 even when a target "
+      "is not reached: each result has its status.");
   command->callback([options, &exit_code] { exit_code = run_solve(*options); });
 }
 

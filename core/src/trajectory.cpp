@@ -18,7 +18,8 @@
 namespace screwik {
 namespace {
 
-// First and second derivatives of q(t) at every point, from the neighbours' values and times.
+// First and second derivatives of q(t) at every point, from the neighbours' values and times
+// (n >= 2 points, as solve_trajectory requires).
 void differentiate(std::vector<TrajectoryPoint>& points) {
   const std::size_t n = points.size();
   auto q = [&](std::size_t i) -> const Eigen::VectorXd& { return points[i].q; };
@@ -28,13 +29,18 @@ void differentiate(std::vector<TrajectoryPoint>& points) {
     const std::size_t after = i + 1 == n ? n - 1 : i + 1;
     points[i].velocity = (q(after) - q(before)) / (t(after) - t(before));
   }
+  if (n < 3) {
+    // Two points make a straight line in joint space: there is no second difference to take.
+    for (TrajectoryPoint& point : points) point.acceleration = Eigen::VectorXd::Zero(q(0).size());
+    return;
+  }
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double h0 = t(i) - t(i - 1), h1 = t(i + 1) - t(i);
     points[i].acceleration = 2.0 * ((q(i + 1) - q(i)) / h1 - (q(i) - q(i - 1)) / h0) / (h0 + h1);
   }
   // At the ends the second difference needs a neighbour that is not there: take the next one's.
-  points.front().acceleration = points[std::min<std::size_t>(1, n - 1)].acceleration;
-  points.back().acceleration = points[n >= 2 ? n - 2 : 0].acceleration;
+  points.front().acceleration = points[1].acceleration;
+  points.back().acceleration = points[n - 2].acceleration;
 }
 
 bool is_jump(const Robot& robot, const Eigen::VectorXd& from, const Eigen::VectorXd& to,
@@ -52,9 +58,10 @@ bool is_jump(const Robot& robot, const Eigen::VectorXd& from, const Eigen::Vecto
 class Tracker {
  public:
   Tracker(const Robot& robot, const Solver& solver, const SolverOptions& options,
-          const TrackingOptions& tracking)
+          const TrackingOptions& tracking, const SearchHooks& hooks)
       : robot_(robot),
         solver_(solver),
+        hooks_(hooks),
         once_(options),
         search_(options),
         tracking_(tracking),
@@ -77,7 +84,7 @@ class Tracker {
       return attempt.converged() &&
              !(continuing && is_jump(robot_, previous, attempt.q, tracking_.jump_rad));
     };
-    solver_.solve(objective, previous, once_, *workspace_, result);
+    solver_.solve(objective, previous, once_, hooks_, *workspace_, result);
     if (result.status == SolveStatus::kInvalidInput || accepted(result)) {
       return TrackingPhase::kWarmStart;
     }
@@ -98,7 +105,7 @@ class Tracker {
         if (joint.has_limits) value = std::clamp(value, joint.lower, joint.upper);
         near_seed_[j] = value;
       }
-      solver_.solve(objective, near_seed_, once_, *workspace_, attempt_);
+      solver_.solve(objective, near_seed_, once_, hooks_, *workspace_, attempt_);
       iterations += attempt_.iterations;
       elapsed_us += attempt_.elapsed_us;
       if (accepted(attempt_)) {
@@ -107,7 +114,7 @@ class Tracker {
       }
     }
     if (search_.max_restarts <= 0) return total(TrackingPhase::kWarmStart);
-    solver_.solve(objective, previous, search_, *workspace_, attempt_);
+    solver_.solve(objective, previous, search_, hooks_, *workspace_, attempt_);
     iterations += attempt_.iterations;
     elapsed_us += attempt_.elapsed_us;
     accepted(attempt_);
@@ -124,6 +131,7 @@ class Tracker {
  private:
   const Robot& robot_;
   const Solver& solver_;
+  const SearchHooks& hooks_;
   SolverOptions once_, search_;
   TrackingOptions tracking_;
   std::unique_ptr<Solver::Workspace> workspace_;
@@ -148,7 +156,8 @@ const char* to_string(TrackingPhase phase) {
 
 Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& path,
                             const Solver& solver, const SolverOptions& options,
-                            const Eigen::VectorXd& seed, const TrackingOptions& tracking) {
+                            const Eigen::VectorXd& seed, const TrackingOptions& tracking,
+                            const SearchHooks& hooks) {
   if (path.size() < 2) {
     throw InputError("a trajectory needs at least two poses, got " + std::to_string(path.size()));
   }
@@ -174,7 +183,7 @@ Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& pa
   }
   Trajectory trajectory;
   trajectory.points.reserve(path.size());
-  Tracker tracker(robot, solver, options, tracking);
+  Tracker tracker(robot, solver, options, tracking, hooks);
   Workspace fk(robot);
   SolveResult result;
   Eigen::VectorXd converged = seed;  // the last converged solution (the seed before any)

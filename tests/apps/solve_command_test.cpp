@@ -1,10 +1,17 @@
 // `screwik solve`: the targets JSON in and out, the one-pose form, and its input errors. Every
 // converged answer is checked by screwik's FK against the target, never taken on the solver's word.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -26,6 +33,15 @@ json pose_json(const Eigen::Matrix4d& pose) {
   json rows = json::array();
   for (int r = 0; r < 4; ++r) rows.push_back({pose(r, 0), pose(r, 1), pose(r, 2), pose(r, 3)});
   return rows;
+}
+
+// The --pose argument "x y z qw qx qy qz" of a pose, to full precision.
+std::string pose_argument(const Eigen::Matrix4d& target) {
+  const Eigen::Quaterniond rotation(Eigen::Matrix3d(target.topLeftCorner<3, 3>()));
+  char pose[256];
+  std::snprintf(pose, sizeof pose, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g", target(0, 3),
+                target(1, 3), target(2, 3), rotation.w(), rotation.x(), rotation.y(), rotation.z());
+  return pose;
 }
 
 Eigen::VectorXd vector_from(const json& values) {
@@ -168,6 +184,56 @@ TEST_F(SolveCommand, TraceAndOutputFileAreWrittenWhenAsked) {
   }
 }
 
+// A run killed while it writes --output leaves the old file or the whole new one, never a torn
+// file: the results stream into a temporary file beside it, which replaces it once finished.
+TEST_F(SolveCommand, AKilledRunLeavesTheOldOutputOrTheWholeNewOne) {
+  std::vector<Eigen::Matrix4d> poses;
+  const std::filesystem::path dir = test_directory();
+  const std::filesystem::path targets = dir / "many.json", out = dir / "out.json";
+  constexpr int kTargets = 2000;
+  write_file(targets, reachable_targets(kTargets, poses).dump());
+  write_file(out, "old\n");
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename().string().starts_with(".out.tmp-")) {
+      std::filesystem::remove(entry.path());  // left by an earlier run of this test
+    }
+  }
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(SCREWIK_EXECUTABLE, "screwik", "solve", "--robot", "ur5", "--backend", "niccd",
+            "--targets", targets.c_str(), "--output", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Kill it once it has written part of its results: into its temporary file, or (writing in
+  // place) into out.json.
+  const auto under_way = [&] {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      if (entry.path().filename().string().starts_with(".out.tmp-") && entry.file_size() > 0) {
+        return true;
+      }
+    }
+    return read_file(out) != "old\n";
+  };
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (under_way()) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      break;
+    }
+    ::usleep(1000);
+  }
+  const std::string text = read_file(out);
+  if (text != "old\n") {
+    ASSERT_TRUE(json::accept(text)) << "a torn file of " << text.size() << " bytes";
+    EXPECT_EQ(json::parse(text).at("results").size(), static_cast<std::size_t>(kTargets));
+  }
+}
+
 TEST_F(SolveCommand, MalformedTargetsFilesFailWithOneLineNamingTheProblem) {
   const std::filesystem::path dir = test_directory();
   const json good_pose = pose_json(forward_kinematics(robot_, Eigen::VectorXd::Zero(6)));
@@ -243,10 +309,7 @@ TEST_F(SolveCommand, UnreachableTargetStillGetsItsBestPoseAndStatus) {
 TEST_F(SolveCommand, PoseFormPrintsAReadableAnswerThatReachesThePose) {
   const Eigen::VectorXd goal = (Eigen::VectorXd(6) << -0.4, 0.7, 0.9, -1.2, 0.5, 0.3).finished();
   const Eigen::Matrix4d target = forward_kinematics(robot_, goal);
-  const Eigen::Quaterniond rotation(Eigen::Matrix3d(target.topLeftCorner<3, 3>()));
-  char pose[256];
-  std::snprintf(pose, sizeof pose, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g", target(0, 3),
-                target(1, 3), target(2, 3), rotation.w(), rotation.x(), rotation.y(), rotation.z());
+  const std::string pose = pose_argument(target);
   const ProcessResult run = run_screwik({"solve", "--robot", "ur5", "--pose", pose, "--backend",
                                          "niccd", "--seed", "-0.3 0.6 1.0 -1.1 0.4 0.2"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -289,6 +352,19 @@ TEST_F(SolveCommand, PoseNotReachedExitsWithThree) {
   EXPECT_EQ(run.exit_code, 3) << run.err;
   EXPECT_EQ(run.out.find("converged"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("--q"), std::string::npos) << "the best answer is still printed";
+}
+
+// A goal the chain cannot take is an input error with the backend's reason, as Python's
+// ValueError, not a NaN answer "not reached" (exit 3).
+TEST_F(SolveCommand, AGoalTheBackendCannotTakeExitsWithOneAndItsReason) {
+  if (!BackendRegistry::global().contains("kdl-nr-jl")) GTEST_SKIP() << "KDL not built";
+  const ProcessResult run = run_screwik(
+      {"solve", "--robot", "ur5", "--backend", "kdl-nr-jl", "--position", "400 200 300"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  ASSERT_EQ(lines_of(run.err).size(), 1u) << run.err;
+  EXPECT_NE(run.err.find("kdl-nr-jl"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("'position' goal"), std::string::npos) << run.err;
 }
 
 // --tol-angle A is the bound Err_R ≤ 2√2 sin(A/2): the same solve as that --tol-rot, and a
@@ -405,6 +481,63 @@ TEST_F(SolveCommand, NonFiniteOrNegativeNumbersAreRejectedNamingTheFlag) {
     const ProcessResult run = run_screwik(arguments);
     EXPECT_EQ(run.exit_code, 2) << flag << " " << value;
     EXPECT_NE(run.err.find(flag), std::string::npos) << run.err;
+  }
+}
+
+// --consistency-limits: every converged answer is within the bounds of its seed (the builtin
+// UR5's joints are continuous: compared modulo 2π), and the refusals are in the results.
+TEST_F(SolveCommand, ConsistencyLimitsHoldForEveryTargetAndTheRefusalsAreReported) {
+  std::vector<Eigen::Matrix4d> poses;
+  const json document = reachable_targets(8, poses);
+  const ProcessResult run =
+      solve_file(document, {"--consistency-limits", "0.5 0.5 0.5 0.5 0.5 inf"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json doc = json::parse(run.out);
+  const json& results = doc.at("results");
+  ASSERT_EQ(results.size(), poses.size());
+  int converged = 0;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const json& r = results[k];
+    EXPECT_TRUE(r.contains("rejected_by_accept") && r.contains("rejected_by_limits"));
+    if (r.at("status") != "converged") {
+      EXPECT_EQ(r.at("status"), "rejected") << r.dump();
+      continue;
+    }
+    ++converged;
+    expect_reaches(r, poses[k]);
+    const json& target = document.at("targets")[k];
+    const Eigen::VectorXd seed =
+        target.contains("seed") ? vector_from(target.at("seed")) : robot_.nominal_configuration();
+    const Eigen::VectorXd q = vector_from(r.at("q"));
+    for (int j = 0; j < 5; ++j) {
+      EXPECT_LE(std::abs(std::remainder(q[j] - seed[j], 2 * std::numbers::pi)), 0.5)
+          << "target " << k << ", joint " << j + 1;
+    }
+  }
+  // The four seeded targets have a solution within the limits; niccd, whose coordinate steps can
+  // leave for another branch, reaches three of them on these targets.
+  EXPECT_GE(converged, 3) << "the seeded targets are within the limits of their seeds";
+}
+
+// A pose whose every solution lies outside the limits is not reached: "rejected", exit status 3.
+TEST_F(SolveCommand, APoseEveryCandidateOfWhichIsRefusedExitsWithThreeAsRejected) {
+  const Eigen::VectorXd goal = (Eigen::VectorXd(6) << -0.4, 0.7, 0.9, -1.2, 0.5, 0.3).finished();
+  const Eigen::Matrix4d target = forward_kinematics(robot_, goal);
+  const std::string pose = pose_argument(target);
+  const ProcessResult run =
+      run_screwik({"solve", "--robot", "ur5", "--pose", pose, "--max-restarts", "5", "--seed",
+                   "1 1 1 1 1 1", "--consistency-limits", "0 0 0 0 0 0"});
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_NE(run.out.find("rejected"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("outside the consistency limits"), std::string::npos) << run.out;
+}
+
+TEST_F(SolveCommand, BadConsistencyLimitsAreInputErrorsNamingTheFlag) {
+  for (const char* limits : {"1 2", "1 1 1 -1 1 1", "1 1 1 nan 1 1", "a b c d e f"}) {
+    const ProcessResult run = run_screwik({"solve", "--robot", "ur5", "--pose",
+                                           "400 100 300 1 0 0 0", "--consistency-limits", limits});
+    EXPECT_EQ(run.exit_code, 1) << limits;  // an input error
+    EXPECT_NE(run.err.find("--consistency-limits"), std::string::npos) << run.err;
   }
 }
 
