@@ -6,7 +6,11 @@
 // - solve_all on UR5 (the DH arm of tests/support/ur_analytic_ik.hpp, ±2π limits) against
 //   Hawkins' closed form: the poses on which every analytic solution was found, none spurious,
 //   the counts found and analytic as histograms, µs per target;
-// - solve_all on 7-joint arms: the distinct self-motion samples found per target.
+// - solve_all on 7-joint arms: the distinct self-motion samples found per target;
+// - an accept hook (search.hpp) that refuses every UR5 solution with its elbow (joint 3) above 0,
+//   about half the branches, against solve_all and the same filter: on 1,000 targets FK(Θ) of
+//   models/urdf/ur5.urdf (the arm of the closed form), the success on the targets where an
+//   analytic solution has its elbow at or below 0, µs per target.
 // One pass over the targets per benchmark (Iterations(1)); compare rows of the same run.
 #include <benchmark/benchmark.h>
 
@@ -22,7 +26,9 @@
 #include "screwik/length_unit.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/product_of_exponentials.hpp"
+#include "screwik/search.hpp"
 #include "screwik/solver.hpp"
+#include "screwik/urdf.hpp"
 #include "support/random_robots.hpp"
 #include "support/ur_analytic_ik.hpp"
 
@@ -182,6 +188,62 @@ void SelfMotion(benchmark::State& state, const std::string& robot_name) {
   state.counters["us_per_target"] = time_us / targets;
 }
 
+// The accept hook of a planner that wants the elbow down; the angle is wrapped to (−π, π], as the
+// closed form gives it, since the URDF's ±2π limits hold each configuration twice.
+bool elbow_down(const Eigen::Ref<const Eigen::VectorXd>& q) { return wrap_angle(q[2]) <= 0.0; }
+
+// `hook`: Solver::solve with the accept hook; else solve_all, then the first solution it accepts.
+void AcceptElbowDownUr5(benchmark::State& state, bool hook) {
+  Robot robot = builtin_robot("ur5");
+  try {
+    robot = load_urdf(std::string(SCREWIK_URDF_DIR) + "/ur5.urdf", "base", "tool0");
+  } catch (const std::exception& error) {
+    state.SkipWithError(error.what());
+    return;
+  }
+  const test::UrGeometry geometry = test::ur5_geometry();
+  register_builtin_backends();
+  const Solver solver = make_solver("lm");
+  const auto ws = solver.make_workspace(robot);
+  SolverOptions options;
+  options.time_budget_ms = 5.0;
+  options.max_restarts = 1000000;
+  SearchHooks hooks;
+  hooks.accept = elbow_down;
+  std::mt19937_64 rng(4);
+  int eligible = 0, solved = 0, refused_returned = 0;
+  double time_us = 0.0;
+  SolveResult result;
+  for (auto _ : state) {
+    for (int k = 0; k < kTargets; ++k) {
+      const Eigen::Matrix4d target =
+          forward_kinematics(robot, test::random_configuration(robot, rng));
+      const std::vector<Eigen::VectorXd> truth = test::ur_inverse(geometry, target);
+      const bool has_accepted_branch = std::any_of(truth.begin(), truth.end(), elbow_down);
+      const Objective objective(robot, target);
+      bool found = false;
+      const auto start = std::chrono::steady_clock::now();
+      if (hook) {
+        solver.solve(objective, robot.nominal_configuration(), options, hooks, *ws, result);
+        found = result.converged();
+        refused_returned += found && !elbow_down(result.q);
+      } else {
+        solver.solve_all(objective, robot.nominal_configuration(), options, *ws, result);
+        const auto solutions = ws->found_solutions();
+        found = std::any_of(solutions.begin(), solutions.end(),
+                            [](const Solution& solution) { return elbow_down(solution.q); });
+      }
+      time_us += microseconds_since(start);
+      eligible += has_accepted_branch;
+      solved += has_accepted_branch && found;
+    }
+  }
+  state.counters["eligible"] = eligible;
+  state.counters["success"] = solved / double(std::max(eligible, 1));
+  state.counters["refused_returned"] = refused_returned;
+  state.counters["us_per_target"] = time_us / kTargets;
+}
+
 BENCHMARK_CAPTURE(TracIkDistance, ur5_first, "ur5", Selection::kFirst)->Iterations(1);
 BENCHMARK_CAPTURE(TracIkDistance, ur5_closest, "ur5", Selection::kClosest)->Iterations(1);
 BENCHMARK_CAPTURE(TracIkDistance, panda_first, "panda", Selection::kFirst)->Iterations(1);
@@ -193,6 +255,8 @@ BENCHMARK_CAPTURE(SolveAllUr5, restarts_100, 100)->Iterations(1);
 BENCHMARK_CAPTURE(SolveAllUr5, restarts_300, 300)->Iterations(1);
 BENCHMARK_CAPTURE(SelfMotion, wam7r, "wam7r")->Iterations(1);
 BENCHMARK_CAPTURE(SelfMotion, panda, "panda")->Iterations(1);
+BENCHMARK_CAPTURE(AcceptElbowDownUr5, accept_hook, true)->Iterations(1);
+BENCHMARK_CAPTURE(AcceptElbowDownUr5, solve_all_then_filter, false)->Iterations(1);
 
 }  // namespace
 }  // namespace screwik
