@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -64,15 +65,63 @@ std::optional<std::size_t> invalid_utf8_at(std::string_view text) {
 // nested elements by recursion, so a deeper document could overflow the stack.
 constexpr int kMaxUrdfDepth = 128;
 
-// The line of the first element of `xml` nested deeper than kMaxUrdfDepth, or nullopt. A scan of
-// the tags alone (comments, CDATA sections, processing instructions and declarations skipped,
-// quoted attribute values passed over), without recursion, for a text tinyxml is yet to parse.
-std::optional<std::size_t> line_nested_too_deep(std::string_view xml) {
+// Whether `node` (from "<?xml" to its first '>') is `<?xml` then `name="value"` pairs, the values
+// without spaces, quotes, '=' or '<', then "?>". tinyxml reads the quoted values of a declaration's
+// attributes, so this is the form in which its declaration ends at the first '>', as the scan below
+// assumes; every declaration a URDF needs has it.
+bool plain_declaration(std::string_view node) {
+  std::size_t i = 5;
+  const auto space = [&] {
+    while (i < node.size() && std::isspace(static_cast<unsigned char>(node[i]))) ++i;
+  };
+  while (true) {
+    space();
+    if (node.substr(i) == "?>") return true;
+    const std::size_t name = i;
+    while (i < node.size() &&
+           (std::isalnum(static_cast<unsigned char>(node[i])) || node[i] == '_' || node[i] == '-' ||
+            node[i] == ':' || node[i] == '.')) {
+      ++i;
+    }
+    if (i == name || i + 1 >= node.size() || node[i] != '=') return false;
+    const char quote = node[++i];
+    if (quote != '"' && quote != '\'') return false;
+    for (++i; i < node.size() && node[i] != quote; ++i) {
+      const char c = node[i];
+      if (std::isspace(static_cast<unsigned char>(c)) || c == '"' || c == '\'' || c == '=' ||
+          c == '<' || c == '>') {
+        return false;
+      }
+    }
+    if (i >= node.size()) return false;
+    ++i;
+    if (i < node.size() && !std::isspace(static_cast<unsigned char>(node[i])) &&
+        node.substr(i) != "?>") {
+      return false;
+    }
+  }
+}
+
+// The line of the first element of `xml` nested deeper than kMaxUrdfDepth, or nullopt; throws
+// ModelError for an XML declaration that tinyxml could read past its first '>'. A scan of the tags
+// alone, without recursion, for a text tinyxml is yet to parse, that splits the text into nodes as
+// tinyxml does (TiXmlNode::Identify): a comment ends at "-->", a CDATA section at "]]>", an element
+// ('<' and a letter, '_' or a byte of 127 or more) at the first '>' outside its quoted attribute
+// values, anything else that opens with '<' (a processing instruction, a declaration, a DTD) at its
+// first '>'.
+std::optional<std::size_t> line_nested_too_deep(std::string_view xml, const std::string& source) {
   int depth = 0;
   std::size_t i = 0;
   const auto skip_past = [&](std::string_view end) {
     const std::size_t found = xml.find(end, i);
     i = found == std::string_view::npos ? xml.size() : found + end.size();
+  };
+  const auto line_of = [&](std::size_t at) {
+    return 1 + static_cast<std::size_t>(std::count(xml.begin(), xml.begin() + at, '\n'));
+  };
+  const auto starts_element = [](char c) {
+    const auto byte = static_cast<unsigned char>(c);
+    return std::isalpha(byte) || c == '_' || byte >= 127;
   };
   while ((i = xml.find('<', i)) != std::string_view::npos) {
     const std::string_view rest = xml.substr(i);
@@ -80,14 +129,10 @@ std::optional<std::size_t> line_nested_too_deep(std::string_view xml) {
       skip_past("-->");
     } else if (rest.starts_with("<![CDATA[")) {
       skip_past("]]>");
-    } else if (rest.starts_with("<?")) {
-      skip_past("?>");
-    } else if (rest.starts_with("<!")) {
-      skip_past(">");
     } else if (rest.starts_with("</")) {
-      --depth;
+      if (depth > 0) --depth;  // outside every element, tinyxml reads "</…>" as an unknown node
       skip_past(">");
-    } else {
+    } else if (rest.size() > 1 && starts_element(rest[1])) {
       const std::size_t start = i;
       char quote = 0;
       for (++i; i < xml.size() && (quote != 0 || xml[i] != '>'); ++i) {
@@ -97,11 +142,19 @@ std::optional<std::size_t> line_nested_too_deep(std::string_view xml) {
           quote = xml[i];
         }
       }
-      if (++depth > kMaxUrdfDepth) {
-        return 1 + static_cast<std::size_t>(std::count(xml.begin(), xml.begin() + start, '\n'));
-      }
+      if (++depth > kMaxUrdfDepth) return line_of(start);
       if (i < xml.size() && xml[i - 1] == '/') --depth;  // an empty element: <a/>
       if (i < xml.size()) ++i;
+    } else {
+      const std::size_t start = i;
+      skip_past(">");
+      const std::string_view node = xml.substr(start, i - start);
+      if (node.size() >= 6 && node[1] == '?' && (node[2] | 0x20) == 'x' &&
+          (node[3] | 0x20) == 'm' && (node[4] | 0x20) == 'l' && !plain_declaration(node)) {
+        throw ModelError(source + ": the XML declaration at line " +
+                         std::to_string(line_of(start)) +
+                         " is not of the form <?xml name=\"value\" …?>");
+      }
     }
   }
   return std::nullopt;
@@ -115,7 +168,7 @@ class UrdfChain {
     if (const std::optional<std::size_t> bad = invalid_utf8_at(xml)) {
       fail("not valid UTF-8 text (byte " + std::to_string(*bad + 1) + "): a URDF is an XML file");
     }
-    if (const std::optional<std::size_t> line = line_nested_too_deep(xml)) {
+    if (const std::optional<std::size_t> line = line_nested_too_deep(xml, source_)) {
       fail("the element at line " + std::to_string(*line) + " is nested deeper than " +
            std::to_string(kMaxUrdfDepth) + " levels (the most allowed)");
     }

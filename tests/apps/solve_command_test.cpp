@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -212,21 +213,29 @@ TEST_F(SolveCommand, AKilledRunLeavesTheOldOutputOrTheWholeNewOne) {
   // place) into out.json.
   const auto under_way = [&] {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-      if (entry.path().filename().string().starts_with(".out.tmp-") && entry.file_size() > 0) {
+      // The temporary file may be renamed between the listing and its size: 0 then.
+      std::error_code gone;
+      if (entry.path().filename().string().starts_with(".out.tmp-") && entry.file_size(gone) > 0) {
         return true;
       }
     }
     return read_file(out) != "old\n";
   };
   int status = 0;
-  while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (under_way()) {
+  pid_t waited = 0;
+  while ((waited = ::waitpid(pid, &status, WNOHANG)) == 0 || (waited < 0 && errno == EINTR)) {
+    if (waited == 0 && under_way()) {
       ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
       break;
     }
     ::usleep(1000);
   }
+  // Killed, or done before the kill: never an early exit, which would leave "old" untested.
+  ASSERT_TRUE((WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ||
+              (WIFEXITED(status) && WEXITSTATUS(status) == 0))
+      << "screwik ended with status " << status;
   const std::string text = read_file(out);
   if (text != "old\n") {
     ASSERT_TRUE(json::accept(text)) << "a torn file of " << text.size() << " bytes";

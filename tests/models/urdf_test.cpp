@@ -475,6 +475,32 @@ TEST(UrdfErrors, NestingDeeperThan128LevelsIsAnErrorNamingTheLine) {
   EXPECT_THAT(urdf_error_of(nested(50000), "a", "b"), HasSubstr("nested deeper than 128 levels"));
 }
 
+// The scan splits the text as tinyxml does: nothing tinyxml reads as elements hides from it in a
+// processing instruction, a node that is no element, an XML declaration or end tags outside every
+// element.
+TEST(UrdfErrors, NestingHiddenFromTheScanIsStillFound) {
+  const auto repeated = [](const std::string& text, int times) {
+    std::string out;
+    for (int i = 0; i < times; ++i) out += text;
+    return out;
+  };
+  const std::string deep = repeated("<a>", 50000) + repeated("</a>", 50000);
+  // 200 end tags first would have let a scan that counts them go 200 levels deeper unnoticed.
+  const std::string after_stray_ends =
+      repeated("</x>", 200) + "<robot name='d'>" + repeated("<a>", 250) + "</robot>";
+  for (const std::string& xml :
+       {"<robot name='d'><?x >" + deep + "?></robot>",
+        "<robot name='d'><1 q=\">" + deep + "\"></robot>", after_stray_ends}) {
+    EXPECT_THAT(urdf_error_of(xml, "a", "b"), HasSubstr("nested deeper than 128 levels"))
+        << xml.substr(0, 40);
+  }
+  EXPECT_THAT(urdf_error_of("<?xml x\"y version=\">" + deep + "\"?><robot name='d'/>", "a", "b"),
+              HasSubstr("the XML declaration at line 1 is not of the form"));
+  EXPECT_THAT(
+      urdf_error_of("<?xml version=\"1.0\" encoding='UTF-8' ?>\n<robot name='d'/>", "a", "b"),
+      Not(HasSubstr("declaration")));
+}
+
 TEST(UrdfErrors, InvalidJointDataIsNamed) {
   EXPECT_THAT(urdf_error_of(robot_xml("<joint name='j1' type='continuous'><parent link='a'/>"
                                       "<child link='b'/><axis xyz='0 0 0'/></joint>",
