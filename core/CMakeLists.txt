@@ -9,6 +9,8 @@ add_library(screwik_core
   src/objective.cpp
   src/backend.cpp
   src/deadline.cpp
+  src/option_check.cpp
+  src/run_options.cpp
   src/registry.cpp
   src/configuration_sampler.cpp
   src/joint_configuration.cpp

@@ -2,6 +2,7 @@
 
 #include "number_list.hpp"
 #include "screwik/error.hpp"
+#include "solver_flags.hpp"
 
 namespace screwik::cli {
 
@@ -18,11 +19,16 @@ void PostureFlags::add_to(CLI::App& command) {
   command.add_option("--posture-weights", weights,
                      "--posture preferred: the weights \"w1 ... wn\" >= 0 (default: 1/range^2, 0 "
                      "without limits)");
+  command.add_option("--max-posture-steps", max_steps, "the null-space steps tried at most")
+      ->check(options_rule<SolverOptions, int>(
+          [](SolverOptions& o, int v) { o.posture.max_steps = v; }))
+      ->capture_default_str();
 }
 
 PostureOptions PostureFlags::options(const Robot& robot) const {
   PostureOptions options;
   options.kind = *parse_posture_kind(kind);
+  options.max_steps = max_steps;
   if (options.kind != PostureKind::kPreferred && (!preferred.empty() || !weights.empty())) {
     throw InputError("--preferred and --posture-weights go with --posture preferred");
   }

@@ -1,5 +1,5 @@
 // The command-line flags of the posture objective (screwik/posture.hpp), shared by `screwik solve`
-// and `screwik trajectory`: --posture, --preferred and --posture-weights.
+// and `screwik trajectory`: --posture, --preferred, --posture-weights and --max-posture-steps.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -13,8 +13,9 @@ namespace screwik::cli {
 struct PostureFlags {
   std::string kind = to_string(PostureKind::kNone);
   std::string preferred, weights;
+  int max_steps = PostureOptions{}.max_steps;
 
-  // Adds the three flags to `command`.
+  // Adds the four flags to `command`.
   void add_to(CLI::App& command);
   // The posture options for `robot`. Throws InputError naming the flag for a vector of the wrong
   // size or with a bad value, or for --preferred / --posture-weights without --posture preferred.

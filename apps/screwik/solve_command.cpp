@@ -58,13 +58,13 @@ json solutions_to_json(std::span<const Solution> solutions) {
   return out;
 }
 
-json result_to_json(const SolveResult& result, GoalKind goal, bool with_trace) {
+json result_to_json(const SolveResult& result, bool with_trace) {
   json out = {{"q", vector_to_json(result.q)},
               {"status", to_string(result.status)},
               {"iterations", result.iterations},
               {"f", result.f},
               {"err_rot", result.err_rot},
-              {"err_angle", goal_angle(goal, result.err_rot)},
+              {"err_angle", result.err_angle},
               {"err_pos", result.err_pos},
               {"time_us", result.elapsed_us},
               {"backend", result.backend},
@@ -75,7 +75,7 @@ json result_to_json(const SolveResult& result, GoalKind goal, bool with_trace) {
               {"posture_steps", result.posture_steps},
               {"rejected_by_accept", result.rejected_by_accept},
               {"rejected_by_limits", result.rejected_by_limits}};
-  out["goal"] = to_string(goal);
+  out["goal"] = result.goal_label;
   if (with_trace) {
     json trace = json::array();
     for (const TraceEntry& entry : result.trace) {
@@ -101,12 +101,12 @@ std::string q_argument(const Eigen::VectorXd& values) {
   return q;
 }
 
-void print_readable(const Robot& robot, const std::string& solver, GoalKind goal,
-                    const SolveResult& result, std::span<const Solution> solutions, bool all) {
+void print_readable(const Robot& robot, const std::string& solver, const SolveResult& result,
+                    std::span<const Solution> solutions, bool all) {
   const std::string unit = robot.length_unit().empty() ? "model units" : robot.length_unit();
   std::printf(
       "%s, solver %s, goal %s: %s after %d iterations in %.1f us (backend %s, restart %d)\n",
-      robot.name().c_str(), solver.c_str(), to_string(goal), to_string(result.status),
+      robot.name().c_str(), solver.c_str(), result.goal_label.c_str(), to_string(result.status),
       result.iterations, result.elapsed_us, result.backend.c_str(), result.restart);
   if (!result.message.empty()) std::printf("  %s\n", result.message.c_str());
   std::printf("  selected by %s among %d distinct solution(s) seen\n",
@@ -120,7 +120,7 @@ void print_readable(const Robot& robot, const std::string& solver, GoalKind goal
         result.rejected_by_limits, result.rejected_by_accept);
   }
   std::printf("  Err_R = %.3g (an angle of %.3g rad), Err_P = %.3g %s\n", result.err_rot,
-              goal_angle(goal, result.err_rot), result.err_pos, unit.c_str());
+              result.err_angle, result.err_pos, unit.c_str());
   for (int i = 0; i < result.q.size() && i < robot.dof(); ++i) {
     const Joint& joint = robot.joint(i);
     std::printf("  %-12s %+.12f %s\n", joint.name.c_str(), result.q[i],
@@ -301,10 +301,8 @@ int run_solve(const SolveCommandOptions& options) {
 
   const std::unique_ptr<Solver::Workspace> workspace = solver.make_workspace(robot);
   SolveResult result;
-  GoalKind goal = GoalKind::kPose;
   const auto solve = [&](const Target& target) {
     const Objective objective(robot, target.goal_to_reach());
-    goal = objective.goal().kind();
     const Eigen::VectorXd seed = target.seed.value_or(robot.nominal_configuration());
     if (options.all) {
       solver.solve_all(objective, seed, solver_options, *workspace, result);
@@ -313,7 +311,7 @@ int run_solve(const SolveCommandOptions& options) {
     }
   };
   const auto result_json = [&] {
-    json out = result_to_json(result, goal, options.trace);
+    json out = result_to_json(result, options.trace);
     if (options.all) out["solutions"] = solutions_to_json(workspace->found_solutions());
     return out;
   };
@@ -321,7 +319,7 @@ int run_solve(const SolveCommandOptions& options) {
     solve(file.targets.front());
     // A goal or seed the chain cannot take has no answer to print: its reason is the error.
     if (result.status == SolveStatus::kInvalidInput) throw InputError(result.message);
-    print_readable(robot, solver.name(), goal, result, workspace->found_solutions(), options.all);
+    print_readable(robot, solver.name(), result, workspace->found_solutions(), options.all);
     if (!options.output.empty()) {
       ResultsWriter writer(options.output, robot.name(), solver.name());
       writer.add(result_json());

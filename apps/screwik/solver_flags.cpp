@@ -12,20 +12,10 @@
 namespace screwik::cli {
 namespace {
 
-// A finite number > 0 (strictly) or ≥ 0. CLI11's PositiveNumber and NonNegativeNumber let NaN
-// through, since every comparison with NaN is false.
-CLI::Validator finite_number(bool zero_allowed) {
-  return CLI::Validator(
-      [zero_allowed](const std::string& text) -> std::string {
-        double value = 0.0;
-        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value < 0.0 ||
-            (!zero_allowed && value == 0.0)) {
-          return std::string("must be a finite number ") + (zero_allowed ? ">= 0" : "> 0") +
-                 ", got " + text;
-        }
-        return {};
-      },
-      zero_allowed ? "FINITE >= 0" : "FINITE > 0");
+// The rule of a SolverOptions field, for its flag.
+template <class Field, class Set>
+CLI::Validator rule(Set set) {
+  return options_rule<SolverOptions, Field>(set);
 }
 
 }  // namespace
@@ -45,31 +35,33 @@ const CLI::Validator& unsigned_integer() {
 void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help) {
   CLI::Option* rot =
       command.add_option("--tol-rot", tol_rot, "bound on Err_R = ||R - R_e||_F (eq. 77)")
-          ->check(finite_number(true));
+          ->check(rule<double>([](SolverOptions& o, double v) { o.tol_rot = v; }));
   command
       .add_option("--tol-angle", tol_angle,
                   "bound on the rotation angle between R and R_e in radians, instead of --tol-rot "
                   "(Err_R = 2 sqrt(2) sin(angle/2), about sqrt(2) x the angle)")
-      ->check(finite_number(true))
+      ->check(
+          rule<double>([](SolverOptions& o, double v) { o.tol_rot = rotation_error_of_angle(v); }))
       ->excludes(rot);
   command.add_option("--tol-pos", tol_pos, "bound on Err_P = ||P - P_e|| (eq. 77), model units")
-      ->check(finite_number(true));
+      ->check(rule<double>([](SolverOptions& o, double v) { o.tol_pos = v; }));
   command.add_option("--max-iterations", max_iterations, "iteration limit of each backend run")
-      ->check(CLI::NonNegativeNumber)
+      ->check(rule<int>([](SolverOptions& o, int v) { o.max_iterations = v; }))
       ->capture_default_str();
   command
       .add_option("--time-budget-ms", time_budget_ms,
-                  "wall-clock budget of one solve (chain and restarts together), ms")
-      ->check(finite_number(false));
+                  "wall-clock budget of one solve (chain, restarts and posture together), ms; 0: "
+                  "one step, inf: none")
+      ->check(rule<double>([](SolverOptions& o, double v) { o.time_budget_ms = v; }));
   command.add_option("--lambda", lambda, "λ of eq. 22 (default: the robot's, eq. 75)")
-      ->check(finite_number(false));
+      ->check(rule<double>([](SolverOptions& o, double v) { o.lambda = v; }));
   command.add_option("--set", settings,
                      "backend setting key=value, for every backend of the chain, or "
                      "backend.key=value, for that backend only (repeatable)");
   command
       .add_option("--max-restarts", max_restarts,
                   "random restarts after the chain fails from the seed")
-      ->check(CLI::NonNegativeNumber)
+      ->check(rule<int>([](SolverOptions& o, int v) { o.max_restarts = v; }))
       ->capture_default_str();
   command.add_option("--random-seed", random_seed, random_seed_help)
       ->check(unsigned_integer())

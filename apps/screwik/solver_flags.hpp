@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "screwik/backend_options.hpp"
@@ -14,12 +15,31 @@
 
 namespace screwik::cli {
 
-// Each flag's default is SolverOptions{}'s; a command with its own protocol sets the fields
-// before add_to, so that --help shows them.
 // Checks an unsigned integer written without a sign (CLI11 reads "-1" into an unsigned as
 // 2^64 − 1).
 const CLI::Validator& unsigned_integer();
 
+// A flag's validator by the options type's own rule: the text read as a number (an int for
+// `Field` int, within its range), set into a default-constructed `Options` by `set`, and judged
+// by Options::problem() — so the CLI accepts exactly what the library and Python accept.
+template <class Options, class Field, class Set>
+CLI::Validator options_rule(Set set) {
+  return CLI::Validator(
+      [set](const std::string& text) -> std::string {
+        Field value{};
+        if (!CLI::detail::lexical_cast(text, value)) {
+          return std::string("must be ") + (std::is_integral_v<Field> ? "an integer" : "a number") +
+                 " within the range of its type, got " + text;
+        }
+        Options options;
+        set(options, value);
+        return options.problem();
+      },
+      std::is_integral_v<Field> ? "INT" : "NUMBER");
+}
+
+// Each flag's default is SolverOptions{}'s; a command with its own protocol sets the fields
+// before add_to, so that --help shows them.
 struct SolverFlags {
   std::optional<double> tol_rot;
   std::optional<double> tol_angle;  // radians; excludes tol_rot

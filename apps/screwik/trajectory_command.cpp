@@ -48,6 +48,12 @@ double millimetres_to_model(const Robot& robot) {
   return 1e-3 / *metres;
 }
 
+// The rule of a TrackingOptions field, for its flag.
+template <class Field, class Set>
+CLI::Validator tracking_rule(Set set) {
+  return options_rule<TrackingOptions, Field>(set);
+}
+
 int run_trajectory(const TrajectoryOptions& options) {
   const Robot robot = options.robot.load();
   const std::vector<TimedPose> path =
@@ -133,20 +139,30 @@ void add_trajectory_command(CLI::App& app, int& exit_code) {
   command
       ->add_option("--jump-rad", options->tracking.jump_rad,
                    "a joint step above this (rad; prismatic: this x L / 2pi) is a branch jump")
-      ->check(CLI::PositiveNumber)
+      ->check(tracking_rule<double>([](TrackingOptions& o, double v) { o.jump_rad = v; }))
       ->capture_default_str();
   command
       ->add_option("--near-restarts", options->tracking.near_restarts,
                    "after a failed warm start, restarts from seeds drawn near the previous "
                    "solution, before the random ones (--max-restarts)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(tracking_rule<int>([](TrackingOptions& o, int v) { o.near_restarts = v; }))
       ->capture_default_str();
   command
       ->add_option("--near-radius-rad", options->tracking.near_radius_rad,
                    "the largest offset of those seeds from the previous solution (rad; prismatic: "
                    "this x L / 2pi)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(tracking_rule<double>([](TrackingOptions& o, double v) { o.near_radius_rad = v; }))
       ->capture_default_str();
+  command
+      ->add_option("--point-budget-ms", options->tracking.point_budget_ms,
+                   "budget of each point, all its attempts together, ms (default: "
+                   "--time-budget-ms)")
+      ->check(tracking_rule<double>([](TrackingOptions& o, double v) { o.point_budget_ms = v; }));
+  command
+      ->add_option("--path-budget-ms", options->tracking.path_budget_ms,
+                   "budget of the whole path, ms; a point reached after it is time_limit "
+                   "(default: none)")
+      ->check(tracking_rule<double>([](TrackingOptions& o, double v) { o.path_budget_ms = v; }));
   command->add_option("--out", options->out, "directory for trajectory.csv (and the plots)")
       ->capture_default_str();
   command->add_flag("--plot", options->plot,

@@ -6,6 +6,7 @@ add_library(screwik_native
   src/newton_step.cpp
   src/iccd_pass.cpp
   src/native_backend.cpp
+  src/native_options.cpp
   src/newton_raphson_backend.cpp
   src/ccd_backend.cpp
   src/iccd_backend.cpp

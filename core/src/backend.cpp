@@ -52,30 +52,23 @@ std::unique_ptr<BackendWorkspace> Backend::make_workspace(const Robot& robot) co
   return workspace;
 }
 
-namespace {
-
-bool lambda_is_valid(const RunOptions& options) {
-  return !options.lambda || (std::isfinite(*options.lambda) && *options.lambda > 0.0);
+void Backend::solve(const Objective& objective, const Eigen::VectorXd& seed,
+                    const RunOptions& options, BackendWorkspace& workspace,
+                    SolveResult& result) const {
+  solve(objective, seed, options, Deadline::after(Deadline::Clock::now(), options.time_budget_ms),
+        workspace, result);
 }
 
-}  // namespace
-
-void Backend::solve(const Objective& given, const Eigen::VectorXd& seed, const RunOptions& options,
+void Backend::solve(const Objective& objective, const Eigen::VectorXd& seed,
+                    const RunOptions& options, const Deadline& deadline,
                     BackendWorkspace& workspace, SolveResult& result) const {
-  const bool valid_lambda = lambda_is_valid(options);
-  const Objective objective =
-      options.lambda && valid_lambda ? given.with_lambda(*options.lambda) : given;
-  SolveMonitor monitor(objective, options, result);
+  SolveMonitor monitor(objective, options, deadline, result);
   result.backend = name();
   result.restart = 0;
   result.restarts = 0;
   result.selected_by = Selection::kFirst;
   result.solutions_seen = 0;
   const Robot& robot = objective.robot();
-  if (!valid_lambda) {
-    monitor.fail(SolveStatus::kInvalidInput, "lambda must be a finite number > 0");
-    return;
-  }
   if (const std::string problem = monitor.check(seed); !problem.empty()) {
     monitor.fail(SolveStatus::kInvalidInput, problem);
     return;
@@ -118,14 +111,14 @@ SolveResult Backend::solve(const Objective& objective, const Eigen::VectorXd& se
 }
 
 SolveMonitor::SolveMonitor(const Objective& objective, const RunOptions& options,
-                           SolveResult& result)
+                           const Deadline& deadline, SolveResult& result)
     : objective_(objective),
       options_(options),
       result_(result),
       start_(Clock::now()),
       tol_rot_(options.tol_rot),
       tol_pos_(options.position_tolerance(objective.robot())),
-      deadline_(Deadline::after(start_, options.time_budget_ms)) {
+      deadline_(deadline) {
   result_.trace.clear();
   result_.message.clear();
   result_.iterations = 0;
@@ -140,14 +133,7 @@ std::string SolveMonitor::check(const Eigen::VectorXd& seed) const {
     return out.str();
   }
   if (!seed.allFinite()) return "seed contains NaN or infinity";
-  if (!(tol_rot_ >= 0.0) || !(tol_pos_ >= 0.0) || options_.max_iterations < 0) {
-    return "tolerances must be >= 0 and max_iterations >= 0";
-  }
-  if (options_.time_budget_ms && !(*options_.time_budget_ms >= 0.0)) {
-    return "time_budget_ms must be >= 0 (0: one step), got " +
-           std::to_string(*options_.time_budget_ms);
-  }
-  return {};
+  return options_.problem();
 }
 
 bool SolveMonitor::converged(const PoseError& error) const {
@@ -177,6 +163,8 @@ void SolveMonitor::finish(const Eigen::VectorXd& q, const RunEnd& end, Workspace
   result_.f = objective_.value(ws);
   result_.err_rot = error.rotation;
   result_.err_pos = error.position;
+  result_.goal_label = to_string(objective_.goal().kind());
+  result_.err_angle = goal_angle(objective_.goal().kind(), error.rotation);
   result_.iterations = end.iterations;
   result_.status = end.status;
   result_.message = end.message;
@@ -201,7 +189,8 @@ void SolveMonitor::fail(SolveStatus status, std::string_view message) {
   result_.message = message;
   result_.elapsed_us = elapsed_us();
   result_.f = std::numeric_limits<double>::quiet_NaN();
-  result_.err_rot = result_.err_pos = std::numeric_limits<double>::quiet_NaN();
+  result_.err_rot = result_.err_pos = result_.err_angle = std::numeric_limits<double>::quiet_NaN();
+  result_.goal_label = to_string(objective_.goal().kind());
   // No solution: q is NaN, as a batch reports one (never the uninitialised values of a run that
   // threw before writing q).
   result_.q.setConstant(objective_.robot().dof(), std::numeric_limits<double>::quiet_NaN());
@@ -266,13 +255,8 @@ void SettingsReader::finish() const {
   }
 }
 
-void require_option(const std::string& backend, bool valid, const char* field, const char* rule,
-                    double value) {
-  if (valid) return;
-  std::ostringstream out;
-  out << "backend '" << backend << "': option '" << field << "' must be " << rule << ", got "
-      << value;
-  throw InputError(out.str());
+void require_valid_options(const std::string& backend, const std::string& problem) {
+  if (!problem.empty()) throw InputError("backend '" + backend + "': " + problem);
 }
 
 }  // namespace screwik

@@ -23,11 +23,12 @@ BatchSolver::BatchSolver(const Solver& solver, const Robot& robot, int threads)
 namespace {
 
 // No solution, with `status`: q and the errors are NaN.
-void mark_unsolved(SolveResult& result, SolveStatus status, int dof, std::size_t index,
-                   const std::string& why) {
+void mark_unsolved(SolveResult& result, const Target& target, SolveStatus status, int dof,
+                   std::size_t index, const std::string& why) {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   result.q.setConstant(dof, nan);
-  result.err_rot = result.err_pos = result.f = nan;
+  result.err_rot = result.err_pos = result.err_angle = result.f = nan;
+  result.goal_label = to_string(target.goal ? target.goal->kind() : GoalKind::kPose);
   result.backend.clear();
   result.trace.clear();
   result.status = status;
@@ -51,11 +52,11 @@ BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const Solver
   std::mutex progress_mutex;
   std::size_t done = 0;
   std::exception_ptr failure;
-  // The batch's stop (else the hooks' own) is each solve's stop. (Copying empty hooks allocates
-  // nothing.)
-  SearchHooks target_hooks = hooks;
-  if (control.stop.stop_possible()) target_hooks.stop = control.stop;
-  const std::stop_token& stop = target_hooks.stop;
+  // The batch's stop (else the options' own) is each solve's stop. (The copy allocates only for
+  // options that hold vectors: consistency limits or posture values.)
+  SolverOptions target_options = options;
+  if (control.stop.stop_possible()) target_options.stop = control.stop;
+  const std::stop_token& stop = target_options.stop;
 
   const auto solve_target = [&](std::size_t i, Solver::Workspace& ws) {
     const Target& target = targets[i];
@@ -64,9 +65,9 @@ BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const Solver
     try {
       robot_.check_configuration(seed, "seed");
       const Objective objective(robot_, target.goal_to_reach());
-      solver_.solve(objective, seed, options, target_hooks, ws, result);
+      solver_.solve(objective, seed, target_options, hooks, ws, result);
     } catch (const InputError& error) {
-      mark_unsolved(result, SolveStatus::kInvalidInput, robot_.dof(), i, error.what());
+      mark_unsolved(result, target, SolveStatus::kInvalidInput, robot_.dof(), i, error.what());
     }
   };
   const auto work = [&](Solver::Workspace& ws) {
@@ -112,7 +113,7 @@ BatchSummary BatchSolver::solve(const std::vector<Target>& targets, const Solver
   BatchSummary summary;
   for (std::size_t i = 0; i < total; ++i) {
     if (!solved_[i]) {
-      mark_unsolved(results[i], SolveStatus::kStopped, robot_.dof(), i,
+      mark_unsolved(results[i], targets[i], SolveStatus::kStopped, robot_.dof(), i,
                     "not solved: the batch was stopped");
     } else if (results[i].status != SolveStatus::kStopped) {
       ++summary.solved;

@@ -12,6 +12,12 @@ Deadline Deadline::after(Clock::time_point start, std::optional<double> budget_m
                               std::chrono::duration<double, std::milli>(*budget_ms)));
 }
 
+Deadline Deadline::earlier(const Deadline& a, const Deadline& b) {
+  if (!a.at_) return b;
+  if (!b.at_) return a;
+  return Deadline(std::min(*a.at_, *b.at_));
+}
+
 std::optional<double> Deadline::remaining_seconds() const {
   if (!at_) return std::nullopt;
   if (*at_ == Clock::time_point::min()) return 0.0;

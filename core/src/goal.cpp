@@ -85,7 +85,7 @@ double goal_angle(GoalKind kind, double err_rot) {
     case GoalKind::kAxis:
       return std::isnan(err_rot) ? err_rot : 2.0 * std::asin(std::min(1.0, err_rot / 2.0));
     case GoalKind::kPosition:
-      return 0.0;
+      return std::isnan(err_rot) ? err_rot : 0.0;
     case GoalKind::kBounded:
     case GoalKind::kWeighted:
       return rotation_angle(err_rot);

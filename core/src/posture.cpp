@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "screwik/option_check.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/selection.hpp"
 
@@ -43,27 +44,34 @@ std::vector<std::string> posture_kind_names() {
   return names;
 }
 
-std::string posture_problem(const Robot& robot, const PostureOptions& options) {
-  const auto check = [&](const Eigen::VectorXd& v, const char* field, bool weights) -> std::string {
-    if (v.size() == 0) return "";
-    if (v.size() != robot.dof()) {
-      return std::string("posture ") + field + ": " + std::to_string(v.size()) +
-             " values for a robot of " + std::to_string(robot.dof()) + " joints";
-    }
+std::string PostureOptions::problem() const {
+  const auto check = [](const Eigen::VectorXd& v, const char* field, bool weights) {
     for (Eigen::Index i = 0; i < v.size(); ++i) {
       if (!std::isfinite(v[i]) || (weights && v[i] < 0.0)) {
-        return std::string("posture ") + field + " " + std::to_string(i + 1) + ": " +
-               std::to_string(v[i]) + (weights ? " is not a finite value ≥ 0" : " is not finite");
+        return std::string("option 'posture.") + field + "' value " + std::to_string(i + 1) + ": " +
+               std::to_string(v[i]) + (weights ? " is not a finite value >= 0" : " is not finite");
       }
     }
-    return "";
+    return std::string();
   };
-  if (options.max_steps < 0) {
-    return "posture max_steps: " + std::to_string(options.max_steps) + " is negative";
-  }
-  std::string problem = check(options.preferred, "preferred", false);
-  if (problem.empty()) problem = check(options.weights, "weights", true);
-  return problem;
+  return OptionCheck()
+      .require(max_steps >= 0, "posture.max_steps", "an integer >= 0", max_steps)
+      .include(check(preferred, "preferred", false))
+      .include(check(weights, "weights", true))
+      .problem();
+}
+
+std::string posture_problem(const Robot& robot, const PostureOptions& options) {
+  const auto check_size = [&](const Eigen::VectorXd& v, const char* field) {
+    if (v.size() == 0 || v.size() == robot.dof()) return std::string();
+    return std::string("option 'posture.") + field + "': " + std::to_string(v.size()) +
+           " values for a robot of " + std::to_string(robot.dof()) + " joints";
+  };
+  return OptionCheck()
+      .include(options.problem())
+      .include(check_size(options.preferred, "preferred"))
+      .include(check_size(options.weights, "weights"))
+      .problem();
 }
 
 PostureWorkspace::PostureWorkspace(const Robot& robot)

@@ -8,6 +8,7 @@
 #include "screwik/configuration_sampler.hpp"
 #include "screwik/error.hpp"
 #include "screwik/joint_configuration.hpp"
+#include "screwik/option_check.hpp"
 
 namespace screwik {
 
@@ -116,31 +117,92 @@ std::unique_ptr<Solver::Workspace> Solver::make_workspace(const Robot& robot) co
 void Solver::solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
                    const SolverOptions& options, const SearchHooks& hooks, Workspace& ws,
                    SolveResult& result) const {
-  search(objective, seed, options, hooks, false, ws, result);
-  improve_posture(objective, seed, options, hooks, ws, result);
+  solve_until(objective, seed, options, hooks, false, Deadline(), ws, result);
 }
 
 void Solver::solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
                    const SolverOptions& options, Workspace& ws, SolveResult& result) const {
-  solve(objective, seed, options, SearchHooks(), ws, result);
+  solve_until(objective, seed, options, SearchHooks(), false, Deadline(), ws, result);
+}
+
+void Solver::solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                   const SolverOptions& options, const SearchHooks& hooks, const Deadline& deadline,
+                   Workspace& ws, SolveResult& result) const {
+  solve_until(objective, seed, options, hooks, false, deadline, ws, result);
 }
 
 void Solver::solve_all(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
                        const SolverOptions& options, const SearchHooks& hooks, Workspace& ws,
                        SolveResult& result) const {
-  search(objective, seed, options, hooks, true, ws, result);
-  improve_posture(objective, seed, options, hooks, ws, result);
+  solve_until(objective, seed, options, hooks, true, Deadline(), ws, result);
 }
 
 void Solver::solve_all(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
                        const SolverOptions& options, Workspace& ws, SolveResult& result) const {
-  solve_all(objective, seed, options, SearchHooks(), ws, result);
+  solve_until(objective, seed, options, SearchHooks(), true, Deadline(), ws, result);
+}
+
+std::optional<double> solve_budget_ms(const SolverOptions& options, bool search) {
+  if (options.time_budget_ms) return options.time_budget_ms;
+  if (search || options.posture.kind != PostureKind::kNone) return kDefaultSearchBudgetMs;
+  return std::nullopt;
+}
+
+std::string SolverOptions::problem() const {
+  return OptionCheck()
+      .include(RunOptions::problem())
+      .require_if_set(lambda, lambda && is_finite_positive(*lambda), "lambda",
+                      "a finite number > 0")
+      .require(max_restarts >= 0, "max_restarts", "an integer >= 0", max_restarts)
+      .include(posture.problem())
+      .problem();
+}
+
+void Solver::solve_until(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                         const SolverOptions& options, const SearchHooks& hooks, bool search_all,
+                         const Deadline& deadline, Workspace& ws, SolveResult& result) const {
+  const Deadline::Clock::time_point start = Deadline::Clock::now();
+  const Robot& robot = objective.robot();
+  const auto invalid = [&](std::string message) {
+    result = SolveResult();
+    result.q = Eigen::VectorXd::Constant(robot.dof(), std::numeric_limits<double>::quiet_NaN());
+    result.f = result.err_rot = result.err_pos = result.err_angle =
+        std::numeric_limits<double>::quiet_NaN();
+    result.goal_label = to_string(objective.goal().kind());
+    result.backend = name();
+    result.message = std::move(message);
+  };
+  if (ws.backends.size() != chain_.size() || !ws.kinematics) {
+    invalid("the workspace was not made by solver '" + name() + "'");
+    return;
+  }
+  std::string problem = options.problem();
+  if (problem.empty() && options.posture.kind != PostureKind::kNone) {
+    problem = posture_problem(robot, options.posture);
+  }
+  if (problem.empty()) problem = consistency_limits_problem(robot, options.consistency_limits);
+  if (problem.empty() && options.select == Selection::kCustom && !hooks.cost) {
+    problem = "the selection 'custom' is the least of a cost hook (SearchHooks::cost); none given";
+  }
+  if (!problem.empty()) {
+    invalid(std::move(problem));
+    return;
+  }
+  const bool searching = search_all || hooks.cost || options.select != Selection::kFirst;
+  const Deadline until =
+      Deadline::earlier(deadline, Deadline::after(start, solve_budget_ms(options, searching)));
+  // The one objective of every run of this solve: the caller's, or a copy with the λ override.
+  std::optional<Objective> with_lambda;
+  if (options.lambda) with_lambda.emplace(objective.with_lambda(*options.lambda));
+  const Objective& used = with_lambda ? *with_lambda : objective;
+  search(used, seed, options, hooks, search_all, until, ws, result);
+  improve_posture(used, seed, options, hooks, until, ws, result);
 }
 
 void Solver::improve_posture(const Objective& objective,
                              const Eigen::Ref<const Eigen::VectorXd>& seed,
-                             const SolverOptions& options, const SearchHooks& hooks, Workspace& ws,
-                             SolveResult& result) const {
+                             const SolverOptions& options, const SearchHooks& hooks,
+                             const Deadline& deadline, Workspace& ws, SolveResult& result) const {
   const PostureKind kind = options.posture.kind;
   if (kind == PostureKind::kNone || !result.converged()) return;
   using Clock = std::chrono::steady_clock;
@@ -150,15 +212,12 @@ void Solver::improve_posture(const Objective& objective,
     return searched_us + std::chrono::duration<double, std::micro>(Clock::now() - start).count();
   };
   const Robot& robot = objective.robot();
-  const std::optional<double>& budget = options.time_budget_ms;
-  const bool bounded = budget && *budget <= kLongestBudgetMs;
   PostureWorkspace& posture = *ws.posture;
   posture.prepare(robot, options.posture);
   double cost = posture.cost(robot, kind, result.q);
   double step = kFirstPostureStep;
   for (int s = 0; s < options.posture.max_steps && step >= kSmallestPostureStep; ++s) {
-    if (bounded && elapsed_us() >= 1e3 * *budget) break;
-    if (hooks.stop.stop_requested()) break;
+    if (deadline.passed() || options.stop.stop_requested()) break;
     if (!posture.descend(robot, kind, result.q)) break;
     posture.trial = result.q;
     posture.trial += (step / posture.direction.cwiseAbs().maxCoeff()) * posture.direction;
@@ -169,12 +228,7 @@ void Solver::improve_posture(const Objective& objective,
     }
     bool converged = false;
     for (std::size_t b = 0; b < chain_.size() && !converged; ++b) {
-      if (bounded) {
-        ws.run.time_budget_ms = std::max(*budget - 1e-3 * elapsed_us(), 0.0);
-      } else {
-        ws.run.time_budget_ms.reset();
-      }
-      chain_[b]->solve(objective, posture.trial, ws.run, *ws.backends[b], ws.attempt);
+      chain_[b]->solve(objective, posture.trial, options, deadline, *ws.backends[b], ws.attempt);
       result.iterations += ws.attempt.iterations;
       converged = ws.attempt.converged();
     }
@@ -188,6 +242,7 @@ void Solver::improve_posture(const Objective& objective,
       result.f = ws.attempt.f;
       result.err_rot = ws.attempt.err_rot;
       result.err_pos = ws.attempt.err_pos;
+      result.err_angle = ws.attempt.err_angle;
       cost = attempt_cost;
       ++result.posture_steps;
       step = std::min(2.0 * step, kFirstPostureStep);
@@ -211,55 +266,19 @@ std::vector<Solution> Solver::solve_all(const Objective& objective,
 
 void Solver::search(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
                     const SolverOptions& options, const SearchHooks& hooks, bool search_all,
-                    Workspace& ws, SolveResult& result) const {
+                    const Deadline& deadline, Workspace& ws, SolveResult& result) const {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
-  const auto invalid = [&](std::string message) {
-    result = SolveResult();
-    result.q = Eigen::VectorXd::Constant(objective.robot().dof(),
-                                         std::numeric_limits<double>::quiet_NaN());
-    result.backend = name();
-    result.message = std::move(message);
-  };
-  if (ws.backends.size() != chain_.size() || !ws.kinematics) {
-    invalid("the workspace was not made by solver '" + name() + "'");
-    return;
-  }
   const auto elapsed_ms = [&] {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   };
   const Robot& robot = objective.robot();
   result.posture_steps = 0;
   result.rejected_by_accept = result.rejected_by_limits = 0;
-  if (options.posture.kind != PostureKind::kNone) {
-    std::string problem = posture_problem(robot, options.posture);
-    if (!problem.empty()) {
-      invalid(std::move(problem));
-      return;
-    }
-  }
-  if (options.consistency_limits.size() != 0) {
-    std::string problem = consistency_limits_problem(robot, options.consistency_limits);
-    if (!problem.empty()) {
-      invalid(std::move(problem));
-      return;
-    }
-  }
-  if (options.select == Selection::kCustom && !hooks.cost) {
-    invalid("the selection 'custom' is the least of a cost hook (SearchHooks::cost); none given");
-    return;
-  }
   // A cost replaces the caller's selection, and searches as the other selections do.
   const Selection select = hooks.cost ? Selection::kCustom : options.select;
   // Every criterion but first, and solve_all, go on after a solution converges.
   const bool searching = search_all || select != Selection::kFirst;
-  std::optional<double> budget = options.time_budget_ms;
-  if (searching && !budget) budget = kDefaultSearchBudgetMs;
-  // Each run gets what is left of the budget and the caller's stop; the other options are the
-  // caller's.
-  RunOptions& run = ws.run;
-  run = options.run_options();
-  run.stop = hooks.stop;
   ws.solutions_found = 0;
   const bool limited = options.consistency_limits.size() != 0;
 
@@ -272,7 +291,7 @@ void Solver::search(const Objective& objective, const Eigen::Ref<const Eigen::Ve
   int restarts_made = 0;
   int rejected_by_accept = 0, rejected_by_limits = 0;
   bool out_of_time = false;
-  bool stopped = false;  // by hooks.stop
+  bool stopped = false;  // by options.stop
   bool ended = false;    // by hooks.on_solution
   const int restarts = std::max(0, options.max_restarts);
   const auto finish = [&] {
@@ -304,21 +323,15 @@ void Solver::search(const Objective& objective, const Eigen::Ref<const Eigen::Ve
       restarts_made = restart;
     }
     for (std::size_t b = 0; b < chain_.size(); ++b) {
-      if (hooks.stop.stop_requested()) {
+      if (options.stop.stop_requested()) {
         stopped = true;
         break;
       }
-      if (budget) {
-        const double left = *budget - elapsed_ms();
-        if (left <= 0.0 && have_result) {
-          out_of_time = true;
-          break;
-        }
-        run.time_budget_ms = std::max(left, 0.0);
-      } else {
-        run.time_budget_ms.reset();
+      if (have_result && deadline.passed()) {
+        out_of_time = true;
+        break;
       }
-      chain_[b]->solve(objective, ws.seed, run, *ws.backends[b], ws.attempt);
+      chain_[b]->solve(objective, ws.seed, options, deadline, *ws.backends[b], ws.attempt);
       iterations += ws.attempt.iterations;
       if (ws.attempt.status == SolveStatus::kInvalidInput) {
         result = ws.attempt;
@@ -333,7 +346,7 @@ void Solver::search(const Objective& objective, const Eigen::Ref<const Eigen::Ve
         }
         // A solution met before adds nothing; a new one replaces the best if it scores higher.
         const bool distinct =
-            !searching && !hooks.on_solution ? true : add_if_distinct(robot, ws.attempt, ws);
+            searching || hooks.on_solution ? add_if_distinct(robot, ws.attempt, ws) : true;
         if (distinct) {
           const double attempt_score =
               !searching   ? 0.0
@@ -383,7 +396,7 @@ void Solver::search(const Objective& objective, const Eigen::Ref<const Eigen::Ve
   } else if (rejected_by_accept + rejected_by_limits > 0) {
     result.status = SolveStatus::kRejected;
     result.message = "every converged candidate was refused (by accept or the consistency limits)";
-  } else if (out_of_time || (budget && elapsed_ms() >= *budget)) {
+  } else if (out_of_time || deadline.passed()) {
     result.status = SolveStatus::kTimeLimit;
     result.message = "time budget spent without reaching the tolerances";
   }

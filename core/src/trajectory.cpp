@@ -8,9 +8,11 @@
 #include <utility>
 
 #include "screwik/configuration_sampler.hpp"
+#include "screwik/deadline.hpp"
 #include "screwik/error.hpp"
 #include "screwik/joint_configuration.hpp"
 #include "screwik/objective.hpp"
+#include "screwik/option_check.hpp"
 #include "screwik/pose_error.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/workspace.hpp"
@@ -78,13 +80,13 @@ class Tracker {
   // threshold of `previous` until the random restarts; without (the first point), any does.
   // Returns the phase that produced the result; iterations and time add up every attempt.
   TrackingPhase track(const Objective& objective, const Eigen::VectorXd& previous, bool continuing,
-                      SolveResult& result) {
+                      const Deadline& point_deadline, SolveResult& result) {
     const auto accepted = [&](SolveResult& attempt) {
       unwrap_toward(robot_, attempt.q, previous);
       return attempt.converged() &&
              !(continuing && is_jump(robot_, previous, attempt.q, tracking_.jump_rad));
     };
-    solver_.solve(objective, previous, once_, hooks_, *workspace_, result);
+    solver_.solve(objective, previous, once_, hooks_, point_deadline, *workspace_, result);
     if (result.status == SolveStatus::kInvalidInput || accepted(result)) {
       return TrackingPhase::kWarmStart;
     }
@@ -95,7 +97,16 @@ class Tracker {
       result.elapsed_us = elapsed_us;
       return phase;
     };
+    // The point's budget spent before it converged: what the warm start found, as time_limit.
+    const auto out_of_time = [&] {
+      if (!result.converged()) {
+        result.status = SolveStatus::kTimeLimit;
+        result.message = "the point's time budget was spent without reaching the tolerances";
+      }
+      return total(TrackingPhase::kWarmStart);
+    };
     for (int k = 1; k <= tracking_.near_restarts; ++k) {
+      if (point_deadline.passed()) return out_of_time();
       const double radius = tracking_.near_radius_rad * k / tracking_.near_restarts;
       for (int j = 0; j < robot_.dof(); ++j) {
         const Joint& joint = robot_.joint(j);
@@ -105,7 +116,7 @@ class Tracker {
         if (joint.has_limits) value = std::clamp(value, joint.lower, joint.upper);
         near_seed_[j] = value;
       }
-      solver_.solve(objective, near_seed_, once_, hooks_, *workspace_, attempt_);
+      solver_.solve(objective, near_seed_, once_, hooks_, point_deadline, *workspace_, attempt_);
       iterations += attempt_.iterations;
       elapsed_us += attempt_.elapsed_us;
       if (accepted(attempt_)) {
@@ -114,7 +125,8 @@ class Tracker {
       }
     }
     if (search_.max_restarts <= 0) return total(TrackingPhase::kWarmStart);
-    solver_.solve(objective, previous, search_, hooks_, *workspace_, attempt_);
+    if (point_deadline.passed()) return out_of_time();
+    solver_.solve(objective, previous, search_, hooks_, point_deadline, *workspace_, attempt_);
     iterations += attempt_.iterations;
     elapsed_us += attempt_.elapsed_us;
     accepted(attempt_);
@@ -142,6 +154,19 @@ class Tracker {
 
 }  // namespace
 
+std::string TrackingOptions::problem() const {
+  return OptionCheck()
+      .require(is_finite_positive(jump_rad), "jump_rad", "a finite number > 0", jump_rad)
+      .require(near_restarts >= 0, "near_restarts", "an integer >= 0", near_restarts)
+      .require(is_finite_non_negative(near_radius_rad), "near_radius_rad", "a finite number >= 0",
+               near_radius_rad)
+      .require_if_set(point_budget_ms, point_budget_ms && is_budget(*point_budget_ms),
+                      "point_budget_ms", ">= 0 (0: one step; inf: none)")
+      .require_if_set(path_budget_ms, path_budget_ms && is_budget(*path_budget_ms),
+                      "path_budget_ms", ">= 0 (inf: none)")
+      .problem();
+}
+
 const char* to_string(TrackingPhase phase) {
   switch (phase) {
     case TrackingPhase::kWarmStart:
@@ -168,14 +193,8 @@ Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& pa
                        " after " + std::to_string(path[i - 1].t));
     }
   }
-  if (!(tracking.jump_rad > 0.0)) {
-    throw InputError("tracking: jump_rad must be positive, got " +
-                     std::to_string(tracking.jump_rad));
-  }
-  if (tracking.near_restarts < 0 || !(tracking.near_radius_rad >= 0.0)) {
-    throw InputError("tracking: near_restarts and near_radius_rad must not be negative, got " +
-                     std::to_string(tracking.near_restarts) + " and " +
-                     std::to_string(tracking.near_radius_rad));
+  if (const std::string problem = tracking.problem(); !problem.empty()) {
+    throw InputError("tracking: " + problem);
   }
   if (seed.size() != robot.dof()) {
     throw InputError("trajectory seed: " + std::to_string(seed.size()) + " values for a robot of " +
@@ -188,10 +207,24 @@ Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& pa
   SolveResult result;
   Eigen::VectorXd converged = seed;  // the last converged solution (the seed before any)
   bool have_converged = false;
+  using Clock = Deadline::Clock;
+  const Deadline path_deadline = Deadline::after(Clock::now(), tracking.path_budget_ms);
+  const std::optional<double> point_budget_ms =
+      tracking.point_budget_ms ? tracking.point_budget_ms : options.time_budget_ms;
   for (const TimedPose& target : path) {
     const Objective objective(robot, target.pose);
     TrajectoryPoint point;
-    point.phase = tracker.track(objective, converged, have_converged, result);
+    if (path_deadline.passed()) {
+      // Not solved: the robot holds its last converged solution.
+      result.q = converged;
+      result.status = SolveStatus::kTimeLimit;
+      result.iterations = 0;
+      result.elapsed_us = 0.0;
+    } else {
+      point.phase = tracker.track(
+          objective, converged, have_converged,
+          Deadline::earlier(path_deadline, Deadline::after(Clock::now(), point_budget_ms)), result);
+    }
     point.target = target;
     point.q = result.q;
     const Eigen::Matrix4d& achieved = forward_kinematics(robot, result.q, fk);

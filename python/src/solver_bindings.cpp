@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -39,7 +40,8 @@ struct Result {
   py::array_t<double> q;
   std::string status;
   bool converged = false;
-  double err_rot = 0.0, err_pos = 0.0, f = 0.0;
+  double err_rot = 0.0, err_pos = 0.0, err_angle = 0.0, f = 0.0;
+  std::string goal_label;
   int iterations = 0;
   double time_us = 0.0;
   std::string backend;
@@ -125,57 +127,73 @@ SearchHooks python_hooks(const py::handle& accept, const py::handle& cost) {
   return hooks;
 }
 
-// The SolverOptions fields a Python Solver for `robot` takes as keywords (`lambda_`: `lambda` is
-// a keyword).
+// An options keyword's number: an int or a float, never a bool (True is not 1 ms); ValueError
+// naming the option otherwise. The range rules are the options type's problem().
+double option_number(const py::handle& value, const std::string& key) {
+  if (py::isinstance<py::bool_>(value) || !PyNumber_Check(value.ptr()) ||
+      py::isinstance<py::str>(value)) {
+    throw py::value_error("option '" + key + "' must be a number, got " +
+                          std::string(py::repr(value)));
+  }
+  try {
+    return value.cast<double>();
+  } catch (const py::error_already_set&) {
+    throw py::value_error("option '" + key + "' must be a number within the range of a double");
+  } catch (const py::cast_error&) {
+    throw py::value_error("option '" + key + "' must be a number, got " +
+                          std::string(py::repr(value)));
+  }
+}
+
+std::optional<double> option_number_or_none(const py::handle& value, const std::string& key) {
+  if (value.is_none()) return std::nullopt;
+  return option_number(value, key);
+}
+
+// An options keyword's integer, within [lowest, highest] (the C++ field's type), never a bool;
+// ValueError naming the option otherwise, so nothing is truncated.
+template <class Integer>
+Integer option_integer(const py::handle& value, const std::string& key,
+                       Integer lowest = std::numeric_limits<Integer>::min()) {
+  constexpr Integer highest = std::numeric_limits<Integer>::max();
+  if (py::isinstance<py::bool_>(value) || !py::isinstance<py::int_>(value)) {
+    throw py::value_error("option '" + key + "' must be an integer, got " +
+                          std::string(py::repr(value)));
+  }
+  const py::int_ number = value.cast<py::int_>();
+  if (number < py::int_(lowest) || number > py::int_(highest)) {
+    throw py::value_error("option '" + key + "' must be an integer in [" + std::to_string(lowest) +
+                          ", " + std::to_string(highest) + "], got " + std::string(py::str(value)));
+  }
+  return value.cast<Integer>();
+}
+
+// The SolverOptions a Python Solver for `robot` takes as keywords, one keyword per field:
+// tol_rot, tol_pos, max_iterations, time_budget_ms, max_restarts, random_seed, lambda_ (`lambda`
+// is a Python keyword), select, posture (posture.kind), preferred (posture.preferred),
+// posture_weights (posture.weights), max_posture_steps (posture.max_steps), consistency_limits;
+// `settings` are the backends' settings. Checked by SolverOptions::problem(), as the library and
+// the CLI check them.
 SolverOptions solver_options(const Robot& robot, const py::kwargs& kwargs,
                              BackendSettings& settings) {
   SolverOptions options;
-  const auto number = [](const py::handle& value, const std::string& key) {
-    try {
-      return value.cast<double>();
-    } catch (const py::cast_error&) {
-      throw py::value_error("Solver option " + key + " must be a number");
-    }
-  };
-  const auto integer = [](const py::handle& value, const std::string& key, long long lowest) {
-    if (!py::isinstance<py::int_>(value) || py::isinstance<py::bool_>(value)) {
-      throw py::value_error("Solver option " + key + " must be an integer");
-    }
-    const long long v = value.cast<long long>();
-    if (v < lowest) {
-      throw py::value_error("Solver option " + key + " must be at least " + std::to_string(lowest) +
-                            ", got " + std::to_string(v));
-    }
-    return v;
-  };
-  const auto positive = [](double v, const std::string& key, bool zero_allowed) {
-    if (std::isnan(v) || v < 0.0 || (!zero_allowed && v == 0.0)) {
-      throw py::value_error("Solver option " + key + " must be " +
-                            (zero_allowed ? "at least 0" : "above 0") + ", got " +
-                            std::to_string(v));
-    }
-    return v;
-  };
   for (const auto& [key_handle, value] : kwargs) {
     const std::string key = py::str(key_handle);
     const bool unset = value.is_none();
     if (key == "tol_rot") {
-      options.tol_rot = positive(number(value, key), key, true);
+      options.tol_rot = option_number(value, key);
     } else if (key == "tol_pos") {
-      if (!unset) options.tol_pos = positive(number(value, key), key, true);
+      options.tol_pos = option_number_or_none(value, key);
     } else if (key == "max_iterations") {
-      options.max_iterations = static_cast<int>(integer(value, key, 1));
+      options.max_iterations = option_integer<int>(value, key);
     } else if (key == "time_budget_ms") {
-      if (!unset) options.time_budget_ms = positive(number(value, key), key, false);
+      options.time_budget_ms = option_number_or_none(value, key);
     } else if (key == "max_restarts") {
-      options.max_restarts = static_cast<int>(integer(value, key, 0));
+      options.max_restarts = option_integer<int>(value, key);
     } else if (key == "random_seed") {
-      if (!py::isinstance<py::int_>(value) || value.cast<py::int_>() < py::int_(0)) {
-        throw py::value_error("Solver option random_seed must be an integer of at least 0");
-      }
-      options.random_seed = value.cast<std::uint64_t>();
+      options.random_seed = option_integer<std::uint64_t>(value, key);
     } else if (key == "lambda_" || key == "lambda") {
-      if (!unset) options.lambda = positive(number(value, key), key, false);
+      options.lambda = option_number_or_none(value, key);
     } else if (key == "select") {
       options.select = named(
           value, key, [](const std::string& name) { return parse_selection(name); },
@@ -189,7 +207,7 @@ SolverOptions solver_options(const Robot& robot, const py::kwargs& kwargs,
     } else if (key == "posture_weights") {
       if (!unset) options.posture.weights = joint_vector(robot, value, key);
     } else if (key == "max_posture_steps") {
-      options.posture.max_steps = static_cast<int>(integer(value, key, 0));
+      options.posture.max_steps = option_integer<int>(value, key);
     } else if (key == "consistency_limits") {
       if (!unset) options.consistency_limits = consistency_limits(robot, value);
     } else if (key == "settings") {
@@ -208,9 +226,9 @@ SolverOptions solver_options(const Robot& robot, const py::kwargs& kwargs,
                             "posture_weights, max_posture_steps, consistency_limits, settings)");
     }
   }
-  if (const std::string problem = posture_problem(robot, options.posture); !problem.empty()) {
-    throw py::value_error("Solver option " + problem);
-  }
+  std::string problem = options.problem();
+  if (problem.empty()) problem = posture_problem(robot, options.posture);
+  if (!problem.empty()) throw py::value_error(problem);
   return options;
 }
 
@@ -229,7 +247,7 @@ class SolutionStream {
         max_solutions_(max_solutions),
         hooks_(python_hooks(accept_, py::none())),
         workspace_(solver.make_workspace(*robot_)) {
-    hooks_.stop = stop_.get_token();
+    options_.stop = stop_.get_token();
     hooks_.on_solution = [this](const Solution& solution) {
       const std::lock_guard lock(mutex_);
       queue_.push_back(solution.q);
@@ -349,6 +367,8 @@ class PySolver {
     out.converged = result.converged();
     out.err_rot = result.err_rot;
     out.err_pos = result.err_pos;
+    out.err_angle = result.err_angle;
+    out.goal_label = result.goal_label;
     out.f = result.f;
     out.iterations = result.iterations;
     out.time_us = result.elapsed_us;
@@ -446,8 +466,20 @@ class PySolver {
   }
 
   TrajectoryResult solve_trajectory(const py::handle& times, const py::handle& poses,
-                                    const py::handle& seed, double jump_rad, int near_restarts,
-                                    double near_radius_rad) const {
+                                    const py::handle& seed, const py::handle& jump_rad,
+                                    const py::handle& near_restarts,
+                                    const py::handle& near_radius_rad,
+                                    const py::handle& point_budget_ms,
+                                    const py::handle& path_budget_ms) const {
+    TrackingOptions tracking;
+    tracking.jump_rad = option_number(jump_rad, "jump_rad");
+    tracking.near_restarts = option_integer<int>(near_restarts, "near_restarts");
+    tracking.near_radius_rad = option_number(near_radius_rad, "near_radius_rad");
+    tracking.point_budget_ms = option_number_or_none(point_budget_ms, "point_budget_ms");
+    tracking.path_budget_ms = option_number_or_none(path_budget_ms, "path_budget_ms");
+    if (const std::string problem = tracking.problem(); !problem.empty()) {
+      throw py::value_error(problem);
+    }
     const std::vector<Target> targets = pose_targets(poses, "poses");
     const DoubleArray t = as_double_array(times, "times");
     if (t.ndim() != 1 || static_cast<std::size_t>(t.shape(0)) != targets.size()) {
@@ -464,12 +496,11 @@ class PySolver {
     }
     const Eigen::VectorXd q0 =
         seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
-    const TrackingOptions tracking{jump_rad, near_restarts, near_radius_rad};
     Trajectory trajectory;
     {
       py::gil_scoped_release release;
-      // InputError (a path of one pose, times that do not increase, bad tracking options) is
-      // ValueError once the GIL is back.
+      // InputError (a path of one pose, times that do not increase) is ValueError once the GIL
+      // is back.
       trajectory = screwik::solve_trajectory(*robot_, path, solver_, options_, q0, tracking);
     }
     return trajectory_result(trajectory);
@@ -777,9 +808,13 @@ void bind_solver(py::module_& m) {
                     "by solve(), a status only in solve_batch).")
       .def_readonly("converged", &Result::converged, "status == 'converged'.")
       .def_readonly("err_rot", &Result::err_rot, "Err_R of eq. 77 at q, by screwik's FK.")
-      .def_property_readonly(
-          "err_angle", [](const Result& r) { return rotation_angle(r.err_rot); },
-          "Err_R as the rotation angle in radians between the reached and the target rotation.")
+      .def_readonly("err_angle", &Result::err_angle,
+                    "Err_R as the goal's own angle in radians: between the reached and the target "
+                    "rotation (pose, orientation), between the tool axis and the direction "
+                    "(axis), 0 for a position goal; NaN without a solution.")
+      .def_readonly("goal_label", &Result::goal_label,
+                    "The goal solved for: 'pose', 'position', 'orientation', 'axis', 'bounded' "
+                    "or 'weighted'.")
       .def_readonly("err_pos", &Result::err_pos,
                     "Err_P of eq. 77 at q, in the robot's length unit.")
       .def_readonly("f", &Result::f, "The objective RErr + lambda * PErr at q.")
@@ -945,7 +980,8 @@ GIL is released while solving.)")
           py::arg("seed") = py::none(), py::arg("jump_rad") = TrackingOptions{}.jump_rad,
           py::arg("near_restarts") = TrackingOptions{}.near_restarts,
           py::arg("near_radius_rad") = TrackingOptions{}.near_radius_rad,
-          R"(solve_trajectory(times, poses, seed=None, jump_rad=0.5, near_restarts=20, near_radius_rad=0.3) -> Trajectory
+          py::arg("point_budget_ms") = py::none(), py::arg("path_budget_ms") = py::none(),
+          R"(solve_trajectory(times, poses, seed=None, jump_rad=0.5, near_restarts=20, near_radius_rad=0.3, point_budget_ms=None, path_budget_ms=None) -> Trajectory
 
 Tracks a timed path: poses (an (N, 4, 4) or (N, 7) array, as solve_batch takes them) reached at
 times (N increasing values, s), N >= 2. The first pose is solved from seed (None:
@@ -953,7 +989,10 @@ robot.nominal_configuration()), each next one from the last converged solution. 
 start fails, up to near_restarts seeds within near_radius_rad (prismatic joints: scaled by the
 robot's length) of the previous solution are tried, then the Solver's random restarts with the
 closest solution kept. A step is a jump when a revolute joint moves more than jump_rad. The
-Solver's select option does not apply. Releases the GIL; bad input is ValueError.)");
+Solver's select option does not apply. point_budget_ms bounds each point, all its attempts
+together (None: the Solver's time_budget_ms); path_budget_ms (None: none) bounds the whole path,
+and a point reached after it is spent is 'time_limit' at the last converged solution. Releases
+the GIL; bad input is ValueError.)");
 
   m.def(
       "backends",

@@ -110,12 +110,12 @@ def test_unreachable_target_returns_its_best_q_with_its_status(ur5):
 def test_solver_options_are_checked(ur5):
     with pytest.raises(ValueError, match="no option 'tolerance'"):
         screwik.Solver(ur5, tolerance=1)
-    with pytest.raises(ValueError, match="tol_rot must be at least 0"):
+    with pytest.raises(ValueError, match="option 'tol_rot' must be a finite number >= 0"):
         screwik.Solver(ur5, tol_rot=float("nan"))
-    with pytest.raises(ValueError, match="max_restarts must be at least 0"):
+    with pytest.raises(ValueError, match="option 'max_restarts' must be an integer >= 0"):
         screwik.Solver(ur5, max_restarts=-1)
-    with pytest.raises(ValueError, match="time_budget_ms must be above 0"):
-        screwik.Solver(ur5, time_budget_ms=0)
+    with pytest.raises(ValueError, match="option 'time_budget_ms' must be >= 0"):
+        screwik.Solver(ur5, time_budget_ms=-1)
     with pytest.raises(ValueError, match="must be a number"):
         screwik.Solver(ur5, lambda_="big")
     with pytest.raises(ValueError, match="no-such-backend"):  # the library's message

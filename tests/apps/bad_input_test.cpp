@@ -264,8 +264,6 @@ std::vector<BadInput> cases() {
       // --- Numbers and values on the command line. ---
       {"budget_nan", {}, with({"--time-budget-ms", "nan"}), 2, {"--time-budget-ms"}},
       {"budget_negative", {}, with({"--time-budget-ms", "-1"}), 2, {"--time-budget-ms"}},
-      {"budget_zero", {}, with({"--time-budget-ms", "0"}), 2, {"--time-budget-ms"}},
-      {"budget_overflowing", {}, with({"--time-budget-ms", "1e400"}), 2, {"--time-budget-ms"}},
       {"tol_rot_nan", {}, with({"--tol-rot", "nan"}), 2, {"--tol-rot"}},
       {"tol_rot_negative", {}, with({"--tol-rot", "-1"}), 2, {"--tol-rot"}},
       {"tol_pos_infinite", {}, with({"--tol-pos", "inf"}), 2, {"--tol-pos"}},

@@ -470,15 +470,15 @@ TEST_F(SolveCommand, SettingScopedToABackendOutsideTheChainFailsNamingIt) {
   EXPECT_NE(run.err.find("nr.stall_iterations"), std::string::npos) << run.err;
 }
 
-// NaN, zero or negative budgets, NaN tolerances and λ, and signed seeds are a malformed command
-// line (exit 2) naming the flag; CLI11's own range checks let NaN through and read "-1" into an
-// unsigned seed as 2^64 − 1.
+// NaN or negative budgets, NaN tolerances and λ, and signed seeds are a malformed command line
+// (exit 2) naming the flag; CLI11's own range checks let NaN through and read "-1" into an
+// unsigned seed as 2^64 − 1. (A budget of 0 is one step, as in the library and Python:
+// options_command_test.cpp checks the whole table of rules.)
 TEST_F(SolveCommand, NonFiniteOrNegativeNumbersAreRejectedNamingTheFlag) {
   const std::vector<std::string> pose = {"solve", "--robot", "ur5", "--pose",
                                          "400 100 300 1 0 0 0"};
   for (const auto& [flag, value] :
        std::vector<std::pair<std::string, std::string>>{{"--time-budget-ms", "nan"},
-                                                        {"--time-budget-ms", "0"},
                                                         {"--time-budget-ms", "-1"},
                                                         {"--tol-rot", "nan"},
                                                         {"--tol-pos", "-1"},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -48,6 +49,9 @@ TEST(BatchAllocation, PostureStepsAllocateNothing) {
   SolverOptions options;
   options.max_restarts = 20;
   options.posture.kind = PostureKind::kManipulability;
+  // No budget: the posture's default of 5 ms would let the machine's load decide which runs end
+  // by time, and so which messages the warm-up has made room for.
+  options.time_budget_ms = std::numeric_limits<double>::infinity();
   BatchSolver batch(solver, robot, 1);
   std::vector<SolveResult> results;
   batch.solve(targets, options, results);  // warm-up

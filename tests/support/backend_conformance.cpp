@@ -215,14 +215,13 @@ TEST_P(BackendTest, AStopRequestedBeforeTheRunEndsIt) {
   EXPECT_TRUE(result.q.allFinite());
 }
 
-// RunOptions::lambda replaces the objective's λ (eq. 22): the reported f is computed with it,
-// and a λ that is not > 0 is invalid input.
-TEST_P(BackendTest, UsesTheGivenLambda) {
+// A backend uses the objective's λ (eq. 22), the one Objective::lambda() gives: the reported f is
+// computed with it.
+TEST_P(BackendTest, UsesTheObjectivesLambda) {
   const Robot robot = builtin_robot("wam7r");
   const auto& paper = test::paper_robot("wam7r");
-  const Objective objective(robot, paper.T_goal_computed);
-  RunOptions options = standard_options(GetParam().max_iterations);
-  options.lambda = 1e-4;
+  const Objective objective(robot, paper.T_goal_computed, 1e-4);
+  const RunOptions options = standard_options(GetParam().max_iterations);
   const SolveResult result = backend()->solve(objective, paper.theta_in.at("in"), options);
   ASSERT_TRUE(result.converged()) << result.brief_report();
   const Eigen::Matrix4d pose = forward_kinematics(robot, result.q);
@@ -231,10 +230,6 @@ TEST_P(BackendTest, UsesTheGivenLambda) {
       (pose.topLeftCorner<3, 3>() - target.topLeftCorner<3, 3>()).squaredNorm() +
       1e-4 * (pose.topRightCorner<3, 1>() - target.topRightCorner<3, 1>()).squaredNorm();
   EXPECT_NEAR(result.f, f, 1e-12 * (1.0 + f));
-
-  options.lambda = -1.0;
-  EXPECT_EQ(backend()->solve(objective, paper.theta_in.at("in"), options).status,
-            SolveStatus::kInvalidInput);
 }
 
 // Two threads, one workspace each, solving the same targets as a serial run: identical Θ.

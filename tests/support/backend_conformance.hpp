@@ -1,6 +1,6 @@
 // The conformance suite: what every backend must do, judged by screwik's own forward kinematics
 // of the returned Θ, never by the backend's claim — registration, options and input validation,
-// workspaces that belong to one robot and one backend, the time budget, RunOptions::lambda,
+// workspaces that belong to one robot and one backend, the time budget, the objective's λ,
 // random reachable UR5 and WAM7R targets, joint limits, traces and concurrent solves.
 //
 // A test executable links the library screwik_backend_conformance, registers its backends in

@@ -10,6 +10,7 @@
 #include "screwik/backend_support.hpp"
 #include "screwik/backends/ceres.hpp"
 #include "screwik/joint_configuration.hpp"
+#include "screwik/option_check.hpp"
 #include "screwik/product_of_exponentials.hpp"
 
 namespace screwik::ceres_backend {
@@ -144,15 +145,7 @@ class CeresBackend final : public Backend {
               s.number("initial_trust_region_radius", o.initial_trust_region_radius);
             })),
         strategy_(strategy) {
-    const CeresOptions& p = parameters_;
-    require_option(name(), p.function_tolerance >= 0, "function_tolerance", ">= 0",
-                   p.function_tolerance);
-    require_option(name(), p.gradient_tolerance >= 0, "gradient_tolerance", ">= 0",
-                   p.gradient_tolerance);
-    require_option(name(), p.parameter_tolerance >= 0, "parameter_tolerance", ">= 0",
-                   p.parameter_tolerance);
-    require_option(name(), p.initial_trust_region_radius > 0, "initial_trust_region_radius", "> 0",
-                   p.initial_trust_region_radius);
+    require_valid_options(name(), parameters_.problem());
   }
 
  protected:
@@ -213,6 +206,19 @@ RunEnd CeresBackend::run(const Objective& objective, const Eigen::VectorXd& seed
 }  // namespace screwik::ceres_backend
 
 namespace screwik {
+
+std::string CeresOptions::problem() const {
+  return OptionCheck()
+      .require(is_finite_non_negative(function_tolerance), "function_tolerance",
+               "a finite number >= 0", function_tolerance)
+      .require(is_finite_non_negative(gradient_tolerance), "gradient_tolerance",
+               "a finite number >= 0", gradient_tolerance)
+      .require(is_finite_non_negative(parameter_tolerance), "parameter_tolerance",
+               "a finite number >= 0", parameter_tolerance)
+      .require(is_finite_positive(initial_trust_region_radius), "initial_trust_region_radius",
+               "a finite number > 0", initial_trust_region_radius)
+      .problem();
+}
 
 void register_ceres_backends(BackendRegistry& registry) {
   registry.add<ceres_backend::CeresBackend>(

@@ -16,6 +16,7 @@
 #include "screwik/backends/kdl.hpp"
 #include "screwik/joint_configuration.hpp"
 #include "screwik/lie_group.hpp"
+#include "screwik/option_check.hpp"
 #include "screwik/pose_error.hpp"
 #include "screwik/product_of_exponentials.hpp"
 
@@ -264,8 +265,7 @@ class KdlBackend final : public Backend {
                                                   s.integer("slice_iterations", o.slice_iterations);
                                                 })),
         method_(method) {
-    require_option(name(), parameters_.slice_iterations >= 1, "slice_iterations", ">= 1",
-                   parameters_.slice_iterations);
+    require_valid_options(name(), parameters_.problem());
   }
 
   std::string goal_problem(GoalKind kind) const override {
@@ -397,6 +397,12 @@ RunEnd KdlBackend::run(const Objective& objective, const Eigen::VectorXd& seed,
 }  // namespace screwik::kdl_backend
 
 namespace screwik {
+
+std::string KdlOptions::problem() const {
+  return OptionCheck()
+      .require(slice_iterations >= 1, "slice_iterations", "an integer >= 1", slice_iterations)
+      .problem();
+}
 
 void register_kdl_backends(BackendRegistry& registry) {
   registry.add<kdl_backend::KdlBackend>(

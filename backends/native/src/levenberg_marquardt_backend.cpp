@@ -33,14 +33,7 @@ LevenbergMarquardtBackend::LevenbergMarquardtBackend(const BackendInfo& info,
             s.number("stall_decrease", o.stall_decrease);
             s.number("max_damping", o.max_damping);
           })) {
-  const LevenbergMarquardtOptions& p = parameters_;
-  require_option(name(), p.initial_damping > 0, "initial_damping", "> 0", p.initial_damping);
-  require_option(name(), p.max_damping > p.initial_damping, "max_damping", "> initial_damping",
-                 p.max_damping);
-  require_option(name(), p.stall_iterations >= 0, "stall_iterations", ">= 0 (0: never stall)",
-                 p.stall_iterations);
-  require_option(name(), p.stall_decrease >= 0 && p.stall_decrease < 1, "stall_decrease",
-                 "in [0, 1)", p.stall_decrease);
+  require_valid_options(name(), parameters_.problem());
 }
 
 void LevenbergMarquardtBackend::check_robot(const Robot& robot) const {

@@ -12,19 +12,13 @@ void read_common(SettingsReader& s, double& epsilon_2, int& stall_iterations) {
   s.integer("stall_iterations", stall_iterations);
 }
 
-void check_common(const std::string& backend, double epsilon_2, int stall_iterations) {
-  require_option(backend, epsilon_2 >= 0.0, "epsilon_2", ">= 0", epsilon_2);
-  require_option(backend, stall_iterations >= 0, "stall_iterations", ">= 0 (0: never)",
-                 stall_iterations);
-}
-
 }  // namespace
 
 NiccdOptions resolve_native_options(const BackendInfo& info, const BackendOptions& options) {
   const NativeOptions given = resolve_options<NativeOptions>(
       info, options, "NativeOptions",
       [](SettingsReader& s, NativeOptions& o) { read_common(s, o.epsilon_2, o.stall_iterations); });
-  check_common(info.name, given.epsilon_2, given.stall_iterations);
+  require_valid_options(info.name, given.problem());
   NiccdOptions all;
   all.epsilon_2 = given.epsilon_2;
   all.stall_iterations = given.stall_iterations;
@@ -41,10 +35,7 @@ NiccdOptions resolve_niccd_options(const BackendInfo& info, const BackendOptions
         s.number("rescale_factor", o.rescale_factor);
         read_common(s, o.epsilon_2, o.stall_iterations);
       });
-  require_option(info.name, o.epsilon_ca >= 0.0, "epsilon_ca", ">= 0", o.epsilon_ca);
-  require_option(info.name, o.max_inner >= 1, "max_inner", ">= 1", o.max_inner);
-  require_option(info.name, o.rescale_factor > 0.0, "rescale_factor", "> 0", o.rescale_factor);
-  check_common(info.name, o.epsilon_2, o.stall_iterations);
+  require_valid_options(info.name, o.problem());
   return o;
 }
 

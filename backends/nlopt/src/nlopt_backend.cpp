@@ -13,6 +13,7 @@
 #include "screwik/backend_support.hpp"
 #include "screwik/backends/nlopt.hpp"
 #include "screwik/joint_configuration.hpp"
+#include "screwik/option_check.hpp"
 #include "screwik/product_of_exponentials.hpp"
 
 namespace screwik::nlopt_backend {
@@ -137,10 +138,7 @@ class NloptBackend final : public Backend {
  public:
   NloptBackend(const BackendInfo& info, const BackendOptions& options, Algorithm algorithm)
       : Backend(info), parameters_(read_options(info, options)), algorithm_(algorithm) {
-    const NloptOptions& p = parameters_;
-    require_option(name(), p.ftol_rel >= 0, "ftol_rel", ">= 0", p.ftol_rel);
-    require_option(name(), p.xtol_rel >= 0, "xtol_rel", ">= 0", p.xtol_rel);
-    require_option(name(), objective_scale() > 0, "objective_scale", "> 0", objective_scale());
+    require_valid_options(name(), parameters_.problem());
   }
 
  protected:
@@ -228,6 +226,15 @@ RunEnd NloptBackend::run(const Objective& objective, const Eigen::VectorXd& seed
 }  // namespace screwik::nlopt_backend
 
 namespace screwik {
+
+std::string NloptOptions::problem() const {
+  return OptionCheck()
+      .require(is_finite_non_negative(ftol_rel), "ftol_rel", "a finite number >= 0", ftol_rel)
+      .require(is_finite_non_negative(xtol_rel), "xtol_rel", "a finite number >= 0", xtol_rel)
+      .require_if_set(objective_scale, objective_scale && is_finite_positive(*objective_scale),
+                      "objective_scale", "a finite number > 0")
+      .problem();
+}
 
 void register_nlopt_backends(BackendRegistry& registry) {
   // Lukšan's L-BFGS and truncated Newton stop on an absolute gradient norm of 1e-8, which f

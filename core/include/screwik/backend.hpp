@@ -18,6 +18,7 @@
 #include <string>
 #include <string_view>
 
+#include "screwik/deadline.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/robot.hpp"
 #include "screwik/run_options.hpp"
@@ -89,13 +90,18 @@ class Backend {
   // fingerprint.
   std::unique_ptr<BackendWorkspace> make_workspace(const Robot& robot) const;
 
-  // Solves from `seed`. Never throws on bad input: a seed of the wrong size or with NaN, an
-  // invalid λ or tolerance, a goal the backend cannot solve (goal_problem), or a workspace made
-  // for another robot or backend comes back as SolveStatus::kInvalidInput with a message. A
-  // returned q is always within the limits, with continuous joints in (−π, π]; `converged` means
+  // Solves from `seed`, with the objective's λ, until options.time_budget_ms from now. Never
+  // throws on bad input: a seed of the wrong size or with NaN, options with a problem()
+  // (run_options.hpp), a goal the backend cannot solve (goal_problem), or a workspace made for
+  // another robot or backend comes back as SolveStatus::kInvalidInput with a message. A returned
+  // q is always within the limits, with continuous joints in (−π, π]; `converged` means
   // screwik's FK of q meets the tolerances.
   void solve(const Objective& objective, const Eigen::VectorXd& seed, const RunOptions& options,
              BackendWorkspace& workspace, SolveResult& result) const;
+  // The same run until `deadline` instead (options.time_budget_ms is not read): how a Solver
+  // hands its one deadline to every run. A deadline that has passed still makes one step.
+  void solve(const Objective& objective, const Eigen::VectorXd& seed, const RunOptions& options,
+             const Deadline& deadline, BackendWorkspace& workspace, SolveResult& result) const;
   // Convenience: makes a workspace for this one solve.
   SolveResult solve(const Objective& objective, const Eigen::VectorXd& seed,
                     const RunOptions& options = {}) const;
@@ -107,8 +113,8 @@ class Backend {
   virtual std::unique_ptr<BackendWorkspace> create_workspace(const Robot& robot) const = 0;
 
   // One run from `seed` (checked: robot.dof() finite values) toward a goal the backend takes
-  // (goal_problem is empty). `workspace` was made by this backend for this robot; `objective`
-  // already carries RunOptions::lambda. Leaves the Θ to return in q (sized robot.dof()), records
+  // (goal_problem is empty). `workspace` was made by this backend for this robot; λ is
+  // objective.lambda(). Leaves the Θ to return in q (sized robot.dof()), records
   // the trace through `monitor`, and says how it ended.
   virtual RunEnd run(const Objective& objective, const Eigen::VectorXd& seed,
                      const RunOptions& options, BackendWorkspace& workspace, SolveMonitor& monitor,

@@ -19,13 +19,14 @@
 
 namespace screwik {
 
-// The clock, the eq-77 convergence test and the trace of one run. Backend::solve makes one per
-// solve and hands it to run().
+// The clock, the deadline, the eq-77 convergence test and the trace of one run. Backend::solve
+// makes one per solve and hands it to run().
 class SolveMonitor {
  public:
   using Clock = std::chrono::steady_clock;
 
-  SolveMonitor(const Objective& objective, const RunOptions& options, SolveResult& result);
+  SolveMonitor(const Objective& objective, const RunOptions& options, const Deadline& deadline,
+               SolveResult& result);
 
   // Both tolerances met by these errors (never true when both tolerances are 0).
   bool converged(const PoseError& error) const;
@@ -49,7 +50,7 @@ class SolveMonitor {
   bool runs_to_iteration_limit() const { return tol_rot_ == 0.0 && tol_pos_ == 0.0; }
 
   // --- Used by Backend::solve. ---
-  // Empty when the seed and the options can be solved with, else why not.
+  // Empty when the seed and the options (RunOptions::problem) can be solved with, else why not.
   std::string check(const Eigen::VectorXd& seed) const;
   // Fills q, f, errors (from screwik's own FK of q), iterations, time and status. A q outside
   // the limits or above the tolerances is never reported as converged; a run that did not
@@ -122,8 +123,8 @@ T resolve_options(const BackendInfo& info, const BackendOptions& options, const 
   return out;
 }
 
-// Throws InputError "backend 'b': option 'field' must be …, got value" unless `valid`.
-void require_option(const std::string& backend, bool valid, const char* field, const char* rule,
-                    double value);
+// Throws InputError "backend 'b': PROBLEM" unless `problem` (a typed options' problem(),
+// option_check.hpp) is empty: what a backend's constructor calls on the options it resolved.
+void require_valid_options(const std::string& backend, const std::string& problem);
 
 }  // namespace screwik

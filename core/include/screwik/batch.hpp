@@ -30,7 +30,7 @@ using BatchProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 struct BatchControl {
   // Once stop is requested, no further target is started, and the solves in progress end as a
-  // search does when its SearchHooks::stop is requested (it is passed to each solve as its stop).
+  // search does when its SolverOptions::stop is requested (it is passed to each solve as its stop).
   std::stop_token stop;
   BatchProgress progress;
 };
@@ -59,10 +59,10 @@ class BatchSolver {
   // transform, or whose seed has the wrong length or is not finite, gets kInvalidInput, NaN q and
   // errors, and a message naming it. A target that the stop ended gets kStopped, as Solver::solve
   // says, and one it left unsolved kStopped with NaN q and errors ("not solved: the batch was
-  // stopped"); neither counts as solved. Each target is solved with `hooks` (their stop replaced by
-  // control.stop, when that can be requested), called from every thread of the batch: they must be
-  // thread-safe. One thread runs on the calling thread; the others are started for the batch and
-  // joined before it returns. `results` is resized to targets.size().
+  // stopped"); neither counts as solved. Each target is solved with `hooks` (and options.stop
+  // replaced by control.stop, when that can be requested), called from every thread of the batch:
+  // they must be thread-safe. One thread runs on the calling thread; the others are started for the
+  // batch and joined before it returns. `results` is resized to targets.size().
   BatchSummary solve(const std::vector<Target>& targets, const SolverOptions& options,
                      std::vector<SolveResult>& results, const BatchControl& control = {},
                      const SearchHooks& hooks = {});

@@ -1,5 +1,7 @@
-// The moment a run's time budget ends, or none: what a backend's inner loops test to honour the
-// budget between their own steps, not only between outer iterations.
+// The moment a solve's time budget ends, or none. A Solver starts one Deadline when a solve starts
+// and every backend run, the selection search and the posture phase read that same object; a
+// backend's inner loops test it between their own steps, and remaining_seconds() is the one
+// conversion to the seconds that Ceres, NLopt and KDL take.
 #pragma once
 
 #include <chrono>
@@ -19,6 +21,8 @@ class Deadline {
   static Deadline after(Clock::time_point start, std::optional<double> budget_ms);
   // A deadline that has already passed.
   static Deadline passed_already() { return Deadline(Clock::time_point::min()); }
+  // The earlier of two deadlines (none is later than any).
+  static Deadline earlier(const Deadline& a, const Deadline& b);
 
   bool passed() const { return at_ && Clock::now() >= *at_; }
   // What is left in seconds (≥ 0), or nullopt without a deadline.

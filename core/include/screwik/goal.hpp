@@ -44,7 +44,7 @@ Vector6d log_pose_error(const Eigen::Matrix4d& pose, const Eigen::Matrix4d& goal
 // A goal's rotation measure err_rot as an angle in radians: for pose and orientation goals the
 // angle between R and R_e (rotation_angle), for an axis goal the angle between R a and d
 // (err_rot = ‖R a − d‖ = 2 sin(φ/2)), for a bounded or weighted goal the largest rotation
-// component outside its bound, for a position goal 0.
+// component outside its bound, for a position goal 0; NaN when err_rot is NaN (no solution).
 double goal_angle(GoalKind kind, double err_rot);
 
 // An axis or direction is a unit vector when |‖v‖ − 1| is within this bound.

@@ -35,10 +35,14 @@ struct PostureOptions {
   Eigen::VectorXd weights;
   // The null-space steps tried at most after the goal is met.
   int max_steps = 30;
+
+  // Empty when valid, else the first rule broken (option_check.hpp): max_steps ≥ 0, preferred
+  // values finite, weights finite and ≥ 0.
+  std::string problem() const;
 };
 
-// Empty when `options` fit `robot`, else what is wrong, naming the field (a preferred or weights
-// vector of the wrong size, a value not finite, a negative weight, a negative max_steps).
+// Empty when `options` fit `robot`, else what is wrong, naming the field: problem(), or a
+// preferred or weights vector that is neither empty nor of robot.dof() values.
 std::string posture_problem(const Robot& robot, const PostureOptions& options);
 
 // The scratch of the posture steps for one robot; after construction nothing here allocates.

@@ -1,6 +1,7 @@
 // What a caller such as a motion planner hooks into a Solver's search (MoveIt's IKCallbackFn and
 // IKCostFn, Ceres's IterationCallback): a test that refuses a candidate, a cost to rank the
-// solutions by, a stream of the solutions found, and a token that stops the search.
+// solutions by, and a stream of the solutions found. (A search is stopped from another thread
+// through SolverOptions::stop, run_options.hpp.)
 //
 // Threading: BatchSolver calls the same hooks from several threads at once, so hooks given to a
 // batch must be thread-safe. A single solve calls them on the calling thread, between backend
@@ -12,7 +13,6 @@
 
 #include <Eigen/Core>
 #include <functional>
-#include <stop_token>
 
 #include "screwik/solve_result.hpp"
 
@@ -32,11 +32,6 @@ struct SearchHooks {
   // Called once for each distinct accepted solution, in the order found. Returning false ends the
   // search: the result is then the best solution so far, with status converged.
   std::function<bool(const Solution&)> on_solution;
-  // A stop requested from any thread ends the search, with status stopped (the result keeps the
-  // best solution found so far, if any, in q). Each backend honours it within its own unit of work:
-  // the native backends and Ceres within one iteration, NLopt within one objective evaluation,
-  // KDL within one slice of at most 10 iterations.
-  std::stop_token stop;
 };
 
 }  // namespace screwik

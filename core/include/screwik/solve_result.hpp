@@ -12,7 +12,7 @@
 
 namespace screwik {
 
-// kStopped: a stop token (SearchHooks::stop, search.hpp) ended the run or the search. kRejected:
+// kStopped: a stop token (RunOptions::stop, run_options.hpp) ended the run or the search. kRejected:
 // candidates converged, but SearchHooks::accept or SolverOptions::consistency_limits refused them
 // all.
 enum class SolveStatus {
@@ -66,6 +66,11 @@ struct SolveResult {
   double f = 0.0;
   double err_rot = 0.0;  // Err_R of eq. 77 at q, by screwik's FK
   double err_pos = 0.0;  // Err_P of eq. 77 at q, model length units
+  // The goal solved for, as its --goal name (to_string(GoalKind): "pose", "position", …), and
+  // err_rot as that goal's own angle in radians (goal_angle, goal.hpp), both set where the
+  // errors are measured; err_angle is NaN when err_rot is (no solution).
+  std::string goal_label;
+  double err_angle = 0.0;
   double elapsed_us = 0.0;
   std::string backend;  // the backend that produced q (in a chain: the one that succeeded)
   int restart = 0;      // the Solver's restart that produced q (0: the caller's seed)

@@ -10,7 +10,8 @@
 // solutions seen; so does solve_all, which returns them all.
 //
 // A caller can hook into the search (SearchHooks, search.hpp): refuse candidates, rank solutions
-// by its own cost, receive each solution as it is found, and stop the search from another thread.
+// by its own cost and receive each solution as it is found; SolverOptions::stop stops the search
+// from another thread.
 // The hook-free overloads are that same search with no hooks.
 #pragma once
 
@@ -38,26 +39,22 @@ inline constexpr double kDefaultSearchBudgetMs = 5.0;
 inline constexpr double kSameSolutionDistance = 1e-3;
 
 // The options of a whole solve: every backend run of the chain, from the seed and from every
-// restart. (RunOptions, run_options.hpp, are those of one backend run.)
-struct SolverOptions {
-  // Convergence is Err_R ≤ tol_rot and Err_P ≤ tol_pos (eq. 77, screwik's FK), model units;
-  // unset tol_pos means 1e-9·L. Both 0: every run goes to its iteration limit.
-  double tol_rot = 1e-9;
-  std::optional<double> tol_pos;
-  // The iteration limit of each backend run.
-  int max_iterations = 100;
-  // Wall-clock budget of the whole solve (chain and restarts together) in ms; unset: none. As
-  // RunOptions::time_budget_ms: 0 is one step of the first backend, above kLongestBudgetMs none.
-  std::optional<double> time_budget_ms;
+// restart, then the posture phase. The fields of RunOptions (run_options.hpp) are declared there
+// once: the tolerances, the iteration limit and the trace apply to each backend run, the stop
+// token to the whole search, and time_budget_ms is the budget of the whole solve (chain, restarts
+// and posture phase together): the Solver starts one Deadline (deadline.hpp) when the solve starts
+// and every run reads it. Unset, a search (a selection other than first, solve_all, a cost hook)
+// or a posture phase is bounded by kDefaultSearchBudgetMs, and kFirst without a posture by
+// max_iterations and max_restarts alone. 0 is one step of the first backend.
+struct SolverOptions : RunOptions {
+  // Replaces the objective's λ (eq. 22) for every backend of the chain; unset keeps it. The
+  // Solver builds the objective with it once per solve.
+  std::optional<double> lambda;
   // Random restarts after the chain fails from the seed. A single run misses some reachable
   // targets that a restart from another seed reaches (docs/native-solvers.md).
   int max_restarts = 100;
   // Seeds the restarts' generator.
   std::uint64_t random_seed = 1;
-  // Replaces the objective's λ (eq. 22); unset keeps it.
-  std::optional<double> lambda;
-  // Record each run's trace (the result keeps that of the run that produced it).
-  bool record_trace = false;
   // Which converged solution to return (selection.hpp); all but kFirst search the whole budget.
   Selection select = Selection::kFirst;
   // A secondary objective (posture.hpp), improved after the solve converges: each step moves along
@@ -74,12 +71,16 @@ struct SolverOptions {
   // modulo 2π), so the returned q is within them.
   Eigen::VectorXd consistency_limits;
 
-  // The options of each backend run, without a time budget (the Solver gives each run what is
-  // left of time_budget_ms).
-  RunOptions run_options() const {
-    return {tol_rot, tol_pos, max_iterations, std::nullopt, lambda, record_trace, {}};
-  }
+  // Empty when valid, else the first rule broken: RunOptions::problem(), a set lambda finite and
+  // > 0, max_restarts ≥ 0, PostureOptions::problem(). (What depends on the robot — the sizes of
+  // the posture vectors and of the consistency limits — is checked by each solve.)
+  std::string problem() const;
 };
+
+// The budget a solve with `options` has in ms, searching (`search`: a selection other than
+// first, solve_all or a cost hook) or not: options.time_budget_ms, else kDefaultSearchBudgetMs
+// for a search or a posture phase, else none.
+std::optional<double> solve_budget_ms(const SolverOptions& options, bool search);
 
 // Why `limits` cannot be a robot's consistency limits (SolverOptions::consistency_limits: empty,
 // or robot.dof() values ≥ 0, infinity allowed), naming the joint and the value; empty when they
@@ -100,7 +101,6 @@ class Solver {
    public:
     std::vector<std::unique_ptr<BackendWorkspace>> backends;
     Eigen::VectorXd seed;
-    RunOptions run;  // the options of the run in progress (what is left of the time budget)
     SolveResult attempt;
     // The distinct converged solutions of the last search, in the order found (each as its
     // backend returned it); valid until the next solve with this workspace.
@@ -131,13 +131,19 @@ class Solver {
   // takes are solutions (and posture steps); with none, the status is kRejected and
   // rejected_by_accept / rejected_by_limits count the refusals. A `cost` replaces options.select
   // (selected_by kCustom); `on_solution` sees each distinct solution and may end the search; a stop
-  // requested on `stop` ends the search with kStopped. An exception from a hook propagates.
+  // requested on options.stop ends the search with kStopped. An exception from a hook propagates.
   // Allocates nothing after the workspace's first solve, beyond what the hooks themselves do.
   void solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
              const SolverOptions& options, const SearchHooks& hooks, Workspace& workspace,
              SolveResult& result) const;
   void solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
              const SolverOptions& options, Workspace& workspace, SolveResult& result) const;
+  // The same solve, ending at the earlier of `deadline` and the solve's own budget
+  // (solve_budget_ms) from now: how a caller with a deadline of its own (a planner, each point of
+  // solve_trajectory) shares it. A passed deadline still makes one step of the first backend.
+  void solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+             const SolverOptions& options, const SearchHooks& hooks, const Deadline& deadline,
+             Workspace& workspace, SolveResult& result) const;
   SolveResult solve(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
                     const SolverOptions& options = {}, const SearchHooks& hooks = {}) const;
 
@@ -157,14 +163,19 @@ class Solver {
                                   const SearchHooks& hooks = {}) const;
 
  private:
-  // The one search behind solve and solve_all (search_all: go on after a solution converges,
-  // whatever options.select is).
+  // The one solve behind solve and solve_all (search_all: go on after a solution converges,
+  // whatever options.select is), until `deadline` or the solve's own budget.
+  void solve_until(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
+                   const SolverOptions& options, const SearchHooks& hooks, bool search_all,
+                   const Deadline& deadline, Workspace& workspace, SolveResult& result) const;
+  // The search and the posture phase, with `objective` carrying options.lambda and `deadline` the
+  // solve's.
   void search(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
               const SolverOptions& options, const SearchHooks& hooks, bool search_all,
-              Workspace& workspace, SolveResult& result) const;
+              const Deadline& deadline, Workspace& workspace, SolveResult& result) const;
   void improve_posture(const Objective& objective, const Eigen::Ref<const Eigen::VectorXd>& seed,
-                       const SolverOptions& options, const SearchHooks& hooks, Workspace& workspace,
-                       SolveResult& result) const;
+                       const SolverOptions& options, const SearchHooks& hooks,
+                       const Deadline& deadline, Workspace& workspace, SolveResult& result) const;
 
   std::vector<std::shared_ptr<const Backend>> chain_;
 };

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "screwik/robot.hpp"
@@ -62,10 +64,22 @@ struct Trajectory {
 // k / near_restarts of that radius, and the first that converges within the jump threshold is
 // taken. Only then does the Solver make its random restarts (SolverOptions::max_restarts) with the
 // `closest` selection. A converged solution more than the jump threshold away is a branch change.
+//
+// Budgets: `point_budget_ms` bounds each point, all its attempts together (unset:
+// SolverOptions::time_budget_ms; both unset: each attempt has the Solver's own budget); an attempt
+// is begun only while the point's budget lasts, the warm start always. `path_budget_ms` (unset:
+// none) bounds the whole path: a point reached after it is spent is not solved, and reports
+// time_limit at the last converged solution (or the seed). Budgets follow time_budget_ms's rules.
 struct TrackingOptions {
   double jump_rad = 0.5;
   int near_restarts = 20;
   double near_radius_rad = 0.3;
+  std::optional<double> point_budget_ms;
+  std::optional<double> path_budget_ms;
+
+  // Empty when valid, else the first rule broken (option_check.hpp): jump_rad finite and > 0,
+  // near_restarts ≥ 0, near_radius_rad finite and ≥ 0, set budgets ≥ 0 (infinity: none).
+  std::string problem() const;
 };
 
 // Solves every pose of `path` in order, the first from `seed`, each next one from the last
@@ -77,7 +91,7 @@ struct TrackingOptions {
 // differences on the path's own (possibly non-uniform) times, the ends taking their neighbour's
 // (a path of two poses has zero acceleration: a straight line has no second difference). Throws
 // InputError for a path of fewer than two poses, with times that do not increase, a seed of the
-// wrong size, a jump_rad that is not positive or negative near restarts or radius. Every attempt
+// wrong size, or tracking options with a problem(). Every attempt
 // is a Solver::solve with `hooks` (search.hpp), so a point's solution has passed `accept` and
 // options.consistency_limits (around that attempt's seed); a point where every attempt was
 // refused is not converged.

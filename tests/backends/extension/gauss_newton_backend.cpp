@@ -34,10 +34,7 @@ class GaussNewtonBackend final : public Backend {
               s.number("armijo", o.armijo);
               s.integer("max_backtracks", o.max_backtracks);
             })) {
-    require_option(name(), options_.armijo > 0.0 && options_.armijo < 0.5, "armijo", "in (0, 0.5)",
-                   options_.armijo);
-    require_option(name(), options_.max_backtracks >= 1, "max_backtracks", ">= 1",
-                   options_.max_backtracks);
+    require_valid_options(name(), options_.problem());
   }
 
  protected:

@@ -8,6 +8,9 @@
 // instead of a trust region.
 #pragma once
 
+#include <string>
+
+#include "screwik/option_check.hpp"
 #include "screwik/registry.hpp"
 #include "screwik/solve_result.hpp"
 
@@ -16,6 +19,14 @@ namespace screwik::extension {
 struct GaussNewtonOptions {
   double armijo = 1e-4;     // the sufficient-decrease constant, in (0, 0.5)
   int max_backtracks = 30;  // halvings of α before giving up (≥ 1)
+
+  // Empty when valid, else the first rule broken (screwik/option_check.hpp).
+  std::string problem() const {
+    return OptionCheck()
+        .require(armijo > 0.0 && armijo < 0.5, "armijo", "in (0, 0.5)", armijo)
+        .require(max_backtracks >= 1, "max_backtracks", ">= 1", max_backtracks)
+        .problem();
+  }
 };
 
 // The step this backend records in traces.

@@ -138,8 +138,8 @@ TEST(NativeAllocation, SearchesWithHooksAllocateNothingAfterWarmUp) {
   };
   hooks.cost = [](const Eigen::Ref<const Eigen::VectorXd>& q) { return q.squaredNorm(); };
   hooks.on_solution = [&](const Solution&) { return ++seen > 0; };
-  hooks.stop = never.get_token();
   SolverOptions options;
+  options.stop = never.get_token();
   options.max_restarts = 40;
   options.time_budget_ms = std::numeric_limits<double>::infinity();
   options.consistency_limits = Eigen::VectorXd::Constant(robot.dof(), 3.0);

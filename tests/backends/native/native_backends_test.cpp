@@ -92,9 +92,9 @@ TEST(NativeBackends, BadSeedsComeBackAsInvalidInput) {
     Eigen::VectorXd nan_seed = Eigen::VectorXd::Zero(6);
     nan_seed[2] = std::nan("");
     EXPECT_EQ(backend->solve(objective, nan_seed).status, SolveStatus::kInvalidInput);
-    RunOptions bad_lambda;
-    bad_lambda.lambda = -1.0;
-    EXPECT_EQ(backend->solve(objective, Eigen::VectorXd::Zero(6), bad_lambda).status,
+    RunOptions bad_tolerance;
+    bad_tolerance.tol_rot = -1.0;
+    EXPECT_EQ(backend->solve(objective, Eigen::VectorXd::Zero(6), bad_tolerance).status,
               SolveStatus::kInvalidInput);
   }
 }

@@ -2,3 +2,5 @@ screwik_add_test(core_solver_test BUILTIN_BACKENDS SOURCES solver_test.cpp)
 screwik_add_test(core_solver_selection_test BUILTIN_BACKENDS SOURCES selection_test.cpp)
 screwik_add_test(core_solver_posture_test BUILTIN_BACKENDS SOURCES posture_test.cpp)
 screwik_add_test(core_solver_search_test BUILTIN_BACKENDS SOURCES search_test.cpp)
+screwik_add_test(core_solver_options_test SOURCES options_test.cpp
+  LIBS nlohmann_json::nlohmann_json)

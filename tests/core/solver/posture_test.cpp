@@ -68,7 +68,7 @@ Costs compare(const Robot& robot, PostureKind kind, Measure measure) {
   SolverOptions posture = plain_options();
   posture.posture.kind = kind;
   const std::vector<Target> targets = random_targets(robot, 40, 7, InitialGuess::kRandom);
-  const double tol_pos = posture.run_options().position_tolerance(robot);
+  const double tol_pos = posture.position_tolerance(robot);
   Costs costs;
   int solved = 0;
   for (std::size_t k = 0; k < targets.size(); ++k) {
@@ -189,12 +189,14 @@ TEST(Posture, OptionsThatDoNotFitTheRobotAreInvalidInput) {
   const Objective objective(robot, forward_kinematics(robot, robot.nominal_configuration()));
   SolveResult result = solver.solve(objective, robot.nominal_configuration(), options);
   EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(result.message.find("posture weights"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("option 'posture.weights': 3 values"), std::string::npos)
+      << result.message;
   options.posture.weights = Eigen::VectorXd::Ones(7);
   options.posture.weights[2] = -1.0;
   result = solver.solve(objective, robot.nominal_configuration(), options);
   EXPECT_EQ(result.status, SolveStatus::kInvalidInput);
-  EXPECT_NE(result.message.find("posture weights 3"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("option 'posture.weights' value 3"), std::string::npos)
+      << result.message;
 }
 
 }  // namespace

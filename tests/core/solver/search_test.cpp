@@ -290,7 +290,11 @@ TEST_F(Ur5Search, HooksThatAcceptEverythingChangeNothingWhenTheRestartBoundBinds
   hooks.accept = [](const Eigen::Ref<const Eigen::VectorXd>&) { return true; };
   hooks.on_solution = [](const Solution&) { return true; };
   std::stop_source never;
-  hooks.stop = never.get_token();
+  const auto stoppable = [&](Selection select) {
+    SolverOptions options = search_options(select, 60);
+    options.stop = never.get_token();
+    return options;
+  };
   auto other_ws = solver.make_workspace(robot);
   for (int k = 0; k < 5; ++k) {
     const Objective objective(robot, random_target());
@@ -298,7 +302,7 @@ TEST_F(Ur5Search, HooksThatAcceptEverythingChangeNothingWhenTheRestartBoundBinds
     for (const Selection select : {Selection::kFirst, Selection::kClosest}) {
       SolveResult plain, hooked;
       solver.solve(objective, seed, search_options(select, 60), *ws, plain);
-      solver.solve(objective, seed, search_options(select, 60), hooks, *other_ws, hooked);
+      solver.solve(objective, seed, stoppable(select), hooks, *other_ws, hooked);
       EXPECT_EQ(plain.status, hooked.status);
       EXPECT_EQ(plain.q, hooked.q) << to_string(select);
       EXPECT_EQ(plain.iterations, hooked.iterations);
@@ -308,8 +312,7 @@ TEST_F(Ur5Search, HooksThatAcceptEverythingChangeNothingWhenTheRestartBoundBinds
     }
     SolveResult plain, hooked;
     solver.solve_all(objective, seed, search_options(Selection::kFirst, 60), *ws, plain);
-    solver.solve_all(objective, seed, search_options(Selection::kFirst, 60), hooks, *other_ws,
-                     hooked);
+    solver.solve_all(objective, seed, stoppable(Selection::kFirst), hooks, *other_ws, hooked);
     ASSERT_EQ(ws->found_solutions().size(), other_ws->found_solutions().size());
     for (std::size_t s = 0; s < ws->found_solutions().size(); ++s) {
       EXPECT_EQ(ws->found_solutions()[s].q, other_ws->found_solutions()[s].q);
@@ -365,11 +368,11 @@ TEST(SearchHooks, PostureStepsArePassedThroughAccept) {
 TEST_F(Ur5Search, AStopRequestedBeforeTheSolveEndsItAtOnce) {
   std::stop_source source;
   source.request_stop();
-  SearchHooks hooks;
-  hooks.stop = source.get_token();
+  SolverOptions options = search_options(Selection::kClosest, 100);
+  options.stop = source.get_token();
   SolveResult result;
-  solver.solve(Objective(robot, random_target()), robot.nominal_configuration(),
-               search_options(Selection::kClosest, 100), hooks, *ws, result);
+  solver.solve(Objective(robot, random_target()), robot.nominal_configuration(), options, *ws,
+               result);
   EXPECT_EQ(result.status, SolveStatus::kStopped);
   EXPECT_STREQ(to_string(result.status), "stopped");
   EXPECT_EQ(result.iterations, 0);
@@ -407,8 +410,7 @@ TEST(SearchStop, AStopFromAnotherThreadEndsTheRunningIterationAndTheSearch) {
   SolverOptions options = search_options(Selection::kClosest, 100);
   options.max_iterations = INT_MAX;  // without the stop the first run would not end
   std::stop_source source;
-  SearchHooks hooks;
-  hooks.stop = source.get_token();
+  options.stop = source.get_token();
   long at_request = 0;
   std::jthread stopper([&] {
     while (counting->iterations.load() < 1000) std::this_thread::yield();
@@ -418,7 +420,7 @@ TEST(SearchStop, AStopFromAnotherThreadEndsTheRunningIterationAndTheSearch) {
   });
   SolveResult result;
   solver.solve(Objective(robot, forward_kinematics(robot, robot.nominal_configuration())),
-               Eigen::VectorXd::Constant(6, 0.5), options, hooks, *ws, result);
+               Eigen::VectorXd::Constant(6, 0.5), options, *ws, result);
   stopper.join();
   EXPECT_EQ(result.status, SolveStatus::kStopped) << result.brief_report();
   EXPECT_EQ(result.restarts, 0);
@@ -437,11 +439,10 @@ TEST(SearchStop, AStopFromAnotherThreadEndsANativeRunThatNothingElseWouldEnd) {
     options.tol_pos = 0.0;
     options.max_iterations = INT_MAX;
     std::stop_source source;
-    SearchHooks hooks;
-    hooks.stop = source.get_token();
+    options.stop = source.get_token();
     std::jthread stopper([&] { source.request_stop(); });
     SolveResult result;
-    solver.solve(Objective(robot, robot.home()), Eigen::VectorXd::Constant(6, 0.5), options, hooks,
+    solver.solve(Objective(robot, robot.home()), Eigen::VectorXd::Constant(6, 0.5), options,
                  *solver.make_workspace(robot), result);
     EXPECT_EQ(result.status, SolveStatus::kStopped) << chain << ": " << result.brief_report();
     EXPECT_EQ(result.restarts, 0) << chain;

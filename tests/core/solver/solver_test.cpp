@@ -71,7 +71,7 @@ TEST(Solver, FallsBackToTheNextBackendWhenTheFirstFails) {
   EXPECT_TRUE(result.converged()) << result.brief_report();
   EXPECT_EQ(result.backend, "niccd");
   EXPECT_EQ(result.restart, 0);
-  EXPECT_TRUE(reached(robot, paper.T_goal_computed, result, options.run_options()));
+  EXPECT_TRUE(reached(robot, paper.T_goal_computed, result, options));
   EXPECT_GT(result.iterations, 30);  // CCD's 30 sweeps count too
 }
 
@@ -86,7 +86,7 @@ TEST(Solver, RestartsRescueAFailedSeedReproducibly) {
   ASSERT_TRUE(first.converged()) << first.brief_report();
   EXPECT_GT(first.restart, 0);
   EXPECT_EQ(first.restarts, first.restart);  // it stops at the first restart that converges
-  EXPECT_TRUE(reached(robot, target, first, options.run_options()));
+  EXPECT_TRUE(reached(robot, target, first, options));
   const SolveResult again = solver.solve(Objective(robot, target), seed, options);
   EXPECT_EQ(again.q, first.q);
   EXPECT_EQ(again.restart, first.restart);
@@ -96,8 +96,7 @@ TEST(Solver, RestartsRescueAFailedSeedReproducibly) {
   ConfigurationSampler sampler(options.random_seed);
   Eigen::VectorXd kth;
   for (int k = 1; k <= first.restart; ++k) kth = sampler.sample(robot);
-  SolveResult direct =
-      make_backend("niccd")->solve(Objective(robot, target), kth, options.run_options());
+  SolveResult direct = make_backend("niccd")->solve(Objective(robot, target), kth, options);
   EXPECT_EQ(direct.q, first.q);
 }
 
@@ -110,7 +109,7 @@ TEST(Solver, WithoutRestartsAFailureIsReportedWithTheBestPose) {
   EXPECT_FALSE(result.converged());
   EXPECT_EQ(result.restart, 0);
   EXPECT_TRUE(result.q.allFinite());
-  EXPECT_FALSE(reached(robot, target, result, options.run_options()));
+  EXPECT_FALSE(reached(robot, target, result, options));
 }
 
 TEST(Solver, AnUnreachableTargetSpendsEveryRestartAndCountsThem) {
@@ -223,7 +222,7 @@ TEST(Solver, RandomMixedChainsAreSolvedWithRestartsAndAFallback) {
         forward_kinematics(robot, test::random_configuration(robot, rng));
     const SolveResult result =
         solver.solve(Objective(robot, target), test::random_configuration(robot, rng), options);
-    const bool ok = result.converged() && reached(robot, target, result, options.run_options());
+    const bool ok = result.converged() && reached(robot, target, result, options);
     solved += ok;
     if (!ok) failures += "trial " + std::to_string(trial) + ": " + result.brief_report() + "\n";
   }
@@ -246,7 +245,7 @@ TEST(Solver, LmWithRestartsSolvesRandomMixedChainsWithLimits) {
         forward_kinematics(robot, test::random_configuration(robot, rng));
     const SolveResult result =
         solver.solve(Objective(robot, target), robot.nominal_configuration(), options);
-    const bool ok = result.converged() && reached(robot, target, result, options.run_options());
+    const bool ok = result.converged() && reached(robot, target, result, options);
     solved += ok;
     if (!ok) failures += "trial " + std::to_string(trial) + ": " + result.brief_report() + "\n";
   }

@@ -22,6 +22,8 @@
 // (a reduced copy of the problem, an evaluator and a dense QR solver), and Ceres allocates.
 #pragma once
 
+#include <string>
+
 #include "screwik/registry.hpp"
 
 namespace screwik {
@@ -38,6 +40,9 @@ struct CeresOptions {
   double parameter_tolerance = 1e-14;
   // Ceres' initial trust-region radius (> 0; Ceres' own default).
   double initial_trust_region_radius = 1e4;
+
+  // Empty when valid, else the first rule broken (option_check.hpp), as above.
+  std::string problem() const;
 };
 
 }  // namespace screwik

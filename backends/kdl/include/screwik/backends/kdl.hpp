@@ -18,7 +18,7 @@
 // (shorter slices cost LMA most of its successes within a 5 ms budget; docs/benchmark.md). Under
 // a time budget, a slice is one iteration long once what is left of the budget may not hold a
 // full slice (timed from the workspace's earlier slices), so that a run overruns its budget by
-// at most about one iteration. A run that can be stopped (RunOptions::stop, SearchHooks::stop)
+// at most about one iteration. A run that can be stopped (RunOptions::stop, which a Solver sets from SolverOptions::stop)
 // uses slices of at most kStoppableSliceIterations, and ends within one slice of the request.
 //
 // KDL's own eps is set from our tolerances so that KDL does not stop before they hold: NR_JL
@@ -35,7 +35,7 @@
 // converged, and returned clamped into the limits (as every backend's Θ is). Continuous joints
 // are returned wrapped to (−π, π].
 //
-// RunOptions::lambda only enters the reported f: KDL weighs the pose error its own way.
+// The objective's λ only enters the reported f: KDL weighs the pose error its own way.
 //
 // Each takes KdlOptions below, or the same field as a key=value setting:
 //   make_backend("kdl-nr-jl", KdlOptions{.slice_iterations = 20})
@@ -44,6 +44,8 @@
 // KDL objects are not thread-safe (KDL::Joint caches its last pose): each workspace has its own
 // chain and solvers, so one workspace per thread is safe.
 #pragma once
+
+#include <string>
 
 #include "screwik/registry.hpp"
 
@@ -60,6 +62,9 @@ struct KdlOptions {
   // The iterations of one slice, between two checks of the clock and of the eq-77 errors (≥ 1;
   // see above for why LMA needs long ones).
   int slice_iterations = 50;
+
+  // Empty when valid, else the first rule broken (option_check.hpp), as above.
+  std::string problem() const;
 };
 
 }  // namespace screwik

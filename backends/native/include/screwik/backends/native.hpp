@@ -33,6 +33,9 @@ struct LevenbergMarquardtOptions {
   int stall_iterations = 8;
   double stall_decrease = 0.01;
   double max_damping = 1e10;
+
+  // Empty when valid, else the first rule broken (option_check.hpp), as above.
+  std::string problem() const;
 };
 
 // nr's and ccd's options.
@@ -44,6 +47,9 @@ struct NativeOptions {
   // (≥ 0; 0: never, the default: NICCD's escapes and NR's non-monotone steps often succeed after
   // 25 or more such iterations). Ignored when both tolerances are 0.
   int stall_iterations = 0;
+
+  // Empty when valid, else the first rule broken (option_check.hpp), as above.
+  std::string problem() const;
 };
 
 // How a Newton step treats a Hessian that is not positive definite (iccd, niccd).
@@ -68,6 +74,9 @@ struct NiccdOptions {
   // As in NativeOptions.
   double epsilon_2 = 1e-10;
   int stall_iterations = 0;
+
+  // Empty when valid, else the first rule broken (option_check.hpp), as above.
+  std::string problem() const;
 };
 
 // The step kinds of the native backends' traces.

@@ -41,6 +41,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "screwik/registry.hpp"
 
@@ -58,6 +59,9 @@ struct NloptOptions {
   // The factor on f handed to NLopt (> 0); unset: the algorithm's own, 100 for L-BFGS and
   // truncated Newton, 1 for SLSQP (see above).
   std::optional<double> objective_scale;
+
+  // Empty when valid, else the first rule broken (option_check.hpp), as above.
+  std::string problem() const;
 };
 
 }  // namespace screwik
