@@ -20,7 +20,8 @@ add_library(screwik_core
   src/random_targets.cpp
   src/trajectory.cpp
   src/comparison.cpp
-  src/batch.cpp)
+  src/batch.cpp
+  src/workspace_pool.cpp)
 add_library(screwik::core ALIAS screwik_core)
 set_target_properties(screwik_core PROPERTIES EXPORT_NAME core OUTPUT_NAME screwik_core)
 target_include_directories(screwik_core PUBLIC

@@ -13,7 +13,8 @@ pybind11_add_module(screwik_python MODULE
   src/conversions.cpp
   src/robot_bindings.cpp
   src/goal_bindings.cpp
-  src/solver_bindings.cpp)
+  src/solver_bindings.cpp
+  src/interrupt.cpp)
 target_link_libraries(screwik_python PRIVATE screwik::backends screwik::models)
 target_compile_options(screwik_python PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 set_target_properties(screwik_python PROPERTIES

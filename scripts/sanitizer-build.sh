@@ -3,7 +3,7 @@
 #   bash scripts/sanitizer-build.sh asan [BUILD_DIR]   whole project and suite, clang-14 -O1,
 #                                                      asserts on, ASan + UBSan; every ctest test
 #   bash scripts/sanitizer-build.sh tsan [BUILD_DIR]   core + native solvers with TSan; the
-#                                                      threads test
+#                                                      threads and workspace pool tests
 # BUILD_DIR defaults to build-asan / build-tsan under the repository root. Needs the packages of
 # `bash scripts/setup.sh --print-packages sanitizers`. Uses ccache when it is installed.
 set -euo pipefail
@@ -50,9 +50,11 @@ case "$mode" in
     cmake -S "$root" -B "$build" "${common[@]}" "-DCMAKE_CXX_FLAGS=-fsanitize=thread" \
       -DSCREWIK_WITH_CERES=OFF -DSCREWIK_WITH_NLOPT=OFF -DSCREWIK_WITH_KDL=OFF \
       -DSCREWIK_WITH_URDF=OFF -DSCREWIK_BUILD_APPS=OFF -DSCREWIK_BUILD_BENCHMARKS=OFF
-    cmake --build "$build" -j "$jobs" --target native_threads_test
+    # The threads test (robots shared by threads, BatchSolver's pool with its progress and stop)
+    # and the workspace pool of the Python Solver.
+    cmake --build "$build" -j "$jobs" --target native_threads_test core_workspace_pool_test
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
-    ctest --test-dir "$build" -j "$jobs" --output-on-failure -R '^NativeThreads'
+    ctest --test-dir "$build" -j "$jobs" --output-on-failure -R '^(NativeThreads|WorkspacePool)'
     ;;
   *)
     echo "sanitizer-build.sh: unknown mode '$mode' (asan or tsan)" >&2

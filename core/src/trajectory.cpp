@@ -76,7 +76,8 @@ class Tracker {
   // Solves `target` from `previous` (the last converged solution) into `result`, its q unwrapped
   // toward `previous`. With `continuing`, a converged solution counts only within the jump
   // threshold of `previous` until the random restarts; without (the first point), any does.
-  // Returns the phase that produced the result; iterations and time add up every attempt.
+  // Returns the phase that produced the result; iterations and time add up every attempt. An
+  // attempt that a stop ended is the result, and no further attempt is made.
   TrackingPhase track(const Objective& objective, const Eigen::VectorXd& previous, bool continuing,
                       SolveResult& result) {
     const auto accepted = [&](SolveResult& attempt) {
@@ -85,7 +86,8 @@ class Tracker {
              !(continuing && is_jump(robot_, previous, attempt.q, tracking_.jump_rad));
     };
     solver_.solve(objective, previous, once_, hooks_, *workspace_, result);
-    if (result.status == SolveStatus::kInvalidInput || accepted(result)) {
+    if (result.status == SolveStatus::kInvalidInput || result.status == SolveStatus::kStopped ||
+        accepted(result)) {
       return TrackingPhase::kWarmStart;
     }
     int iterations = result.iterations;
@@ -108,7 +110,7 @@ class Tracker {
       solver_.solve(objective, near_seed_, once_, hooks_, *workspace_, attempt_);
       iterations += attempt_.iterations;
       elapsed_us += attempt_.elapsed_us;
-      if (accepted(attempt_)) {
+      if (attempt_.status == SolveStatus::kStopped || accepted(attempt_)) {
         std::swap(result, attempt_);
         return total(TrackingPhase::kNearRestart);
       }
@@ -117,6 +119,10 @@ class Tracker {
     solver_.solve(objective, previous, search_, hooks_, *workspace_, attempt_);
     iterations += attempt_.iterations;
     elapsed_us += attempt_.elapsed_us;
+    if (attempt_.status == SolveStatus::kStopped) {
+      std::swap(result, attempt_);
+      return total(TrackingPhase::kRandomRestart);
+    }
     accepted(attempt_);
     // The closest solution of the search, unless the warm start's converged one is closer.
     if (attempt_.converged() &&

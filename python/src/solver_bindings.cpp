@@ -18,6 +18,7 @@
 
 #include "bindings.hpp"
 #include "conversions.hpp"
+#include "interrupt.hpp"
 #include "screwik/batch.hpp"
 #include "screwik/error.hpp"
 #include "screwik/goal.hpp"
@@ -28,6 +29,7 @@
 #include "screwik/search.hpp"
 #include "screwik/selection.hpp"
 #include "screwik/trajectory.hpp"
+#include "screwik/workspace_pool.hpp"
 
 namespace screwik::python {
 
@@ -306,7 +308,7 @@ class PySolver {
     BackendSettings settings;
     options_ = solver_options(*robot_, kwargs, settings);
     if (!settings.empty()) solver_ = make_solver(chain, settings);
-    idle_.push_back(solver_.make_workspace(*robot_));  // checks that every backend takes the robot
+    pool_ = std::make_unique<WorkspacePool>(solver_, *robot_);  // every backend takes the robot
   }
 
   const RobotPtr& robot() const { return robot_; }
@@ -394,13 +396,11 @@ class PySolver {
     }
 
     std::vector<SolveResult> results;
-    std::stop_source stop;
+    std::stop_source stop;  // Ctrl-C (run_interruptible), or progress
     std::optional<py::error_already_set> progress_error;
     BatchControl control;
+    control.stop = stop.get_token();
     if (!progress.is_none()) {
-      // Only progress can stop a batch: without it the solves get no stop token, which keeps KDL's
-      // slices at their full length (a run that can be stopped slices them at 10 iterations).
-      control.stop = stop.get_token();
       control.progress = [&](std::size_t done, std::size_t total) {
         py::gil_scoped_acquire acquire;
         if (progress_error) return;
@@ -414,11 +414,10 @@ class PySolver {
       };
     }
     BatchSummary summary;
-    {
-      py::gil_scoped_release release;
+    run_interruptible(stop, [&] {
       BatchSolver solver(solver_, *robot_, thread_count);
       summary = solver.solve(batch, options, results, control, hooks);
-    }
+    });
     if (progress_error) throw std::move(*progress_error);
     return batch_result(results, summary);
   }
@@ -447,7 +446,7 @@ class PySolver {
 
   TrajectoryResult solve_trajectory(const py::handle& times, const py::handle& poses,
                                     const py::handle& seed, double jump_rad, int near_restarts,
-                                    double near_radius_rad) const {
+                                    double near_radius_rad, const py::handle& accept) const {
     const std::vector<Target> targets = pose_targets(poses, "poses");
     const DoubleArray t = as_double_array(times, "times");
     if (t.ndim() != 1 || static_cast<std::size_t>(t.shape(0)) != targets.size()) {
@@ -465,13 +464,15 @@ class PySolver {
     const Eigen::VectorXd q0 =
         seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
     const TrackingOptions tracking{jump_rad, near_restarts, near_radius_rad};
+    SearchHooks hooks = python_hooks(accept, py::none());
+    std::stop_source stop;
+    hooks.stop = stop.get_token();
     Trajectory trajectory;
-    {
-      py::gil_scoped_release release;
-      // InputError (a path of one pose, times that do not increase, bad tracking options) is
-      // ValueError once the GIL is back.
-      trajectory = screwik::solve_trajectory(*robot_, path, solver_, options_, q0, tracking);
-    }
+    // InputError (a path of one pose, times that do not increase, bad tracking options) is
+    // ValueError once the GIL is back.
+    run_interruptible(stop, [&] {
+      trajectory = screwik::solve_trajectory(*robot_, path, solver_, options_, q0, tracking, hooks);
+    });
     return trajectory_result(trajectory);
   }
 
@@ -496,32 +497,10 @@ class PySolver {
     const Objective objective(*robot_, goal);
     {
       py::gil_scoped_release release;
-      std::unique_ptr<Solver::Workspace> ws = take_workspace();
-      try {
-        run(objective, q0, *ws);
-      } catch (...) {
-        give_back(std::move(ws));  // a hook's exception leaves the workspace usable
-        throw;
-      }
-      give_back(std::move(ws));
+      const WorkspacePool::Lease ws(*pool_);
+      run(objective, q0, *ws);
     }
     if (result.status == SolveStatus::kInvalidInput) throw py::value_error(result.message);
-  }
-
-  std::unique_ptr<Solver::Workspace> take_workspace() {
-    {
-      const std::lock_guard lock(mutex_);
-      if (!idle_.empty()) {
-        std::unique_ptr<Solver::Workspace> ws = std::move(idle_.back());
-        idle_.pop_back();
-        return ws;
-      }
-    }
-    return solver_.make_workspace(*robot_);
-  }
-  void give_back(std::unique_ptr<Solver::Workspace> ws) {
-    const std::lock_guard lock(mutex_);
-    idle_.push_back(std::move(ws));
   }
 
   static int default_threads() {
@@ -698,8 +677,7 @@ class PySolver {
   RobotPtr robot_;
   Solver solver_;
   SolverOptions options_;
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<Solver::Workspace>> idle_;  // workspaces free for solve()
+  std::unique_ptr<WorkspacePool> pool_;  // the workspaces of solve() and solve_all()
 };
 
 // "  name=value    what" lines with the values aligned.
@@ -932,20 +910,25 @@ Goals.
 seeds: None (every target from robot.nominal_configuration()), an (N, dof) array, or a list of N
 entries, each None or dof values.
 threads: how many threads solve (None: every core). Each target is solved exactly as solve()
-would solve it, so without a time budget the results are identical for any thread count.
+would solve it (KDL backends: in the short slices of a run that can be stopped, see Ctrl-C), so
+without a time budget the results are identical for any thread count.
 progress: called as progress(done, total) after each target (from a solving thread, with the
 GIL); returning False stops the batch (the targets in progress and those not started get status
 'stopped'), an exception stops it and is raised here.
 accept, consistency_limits: as solve() takes them; accept is called from the solving threads,
 with the GIL held.
 Every target and seed is checked before solving (ValueError naming targets[i] or seeds[i]); the
-GIL is released while solving.)")
+GIL is released while solving.
+Ctrl-C (a KeyboardInterrupt pending on the main thread, checked every 50 ms) stops the batch: each
+solve in progress ends within one iteration of its backend (KDL: one slice of at most 10, so KDL
+runs here in such slices), no other is started, and KeyboardInterrupt is raised.)")
       .def(
           "solve_trajectory", &PySolver::solve_trajectory, py::arg("times"), py::arg("poses"),
           py::arg("seed") = py::none(), py::arg("jump_rad") = TrackingOptions{}.jump_rad,
           py::arg("near_restarts") = TrackingOptions{}.near_restarts,
           py::arg("near_radius_rad") = TrackingOptions{}.near_radius_rad,
-          R"(solve_trajectory(times, poses, seed=None, jump_rad=0.5, near_restarts=20, near_radius_rad=0.3) -> Trajectory
+          py::arg("accept") = py::none(),
+          R"(solve_trajectory(times, poses, seed=None, jump_rad=0.5, near_restarts=20, near_radius_rad=0.3, accept=None) -> Trajectory
 
 Tracks a timed path: poses (an (N, 4, 4) or (N, 7) array, as solve_batch takes them) reached at
 times (N increasing values, s), N >= 2. The first pose is solved from seed (None:
@@ -953,7 +936,9 @@ robot.nominal_configuration()), each next one from the last converged solution. 
 start fails, up to near_restarts seeds within near_radius_rad (prismatic joints: scaled by the
 robot's length) of the previous solution are tried, then the Solver's random restarts with the
 closest solution kept. A step is a jump when a revolute joint moves more than jump_rad. The
-Solver's select option does not apply. Releases the GIL; bad input is ValueError.)");
+Solver's select option does not apply. accept: None, or accept(q) -> bool, called (with the GIL)
+on each converged candidate of every attempt, as solve() calls it. Releases the GIL; bad input is
+ValueError. Ctrl-C stops it as it stops solve_batch, and raises KeyboardInterrupt.)");
 
   m.def(
       "backends",

@@ -9,3 +9,5 @@ screwik_add_test(core_batch_test BUILTIN_BACKENDS SOURCES batch_test.cpp)
 screwik_add_test(core_tracking_test BUILTIN_BACKENDS SOURCES tracking_test.cpp)
 screwik_add_test(core_batch_allocation_test SOURCES batch_allocation_test.cpp
   LIBS screwik::native screwik_allocation_counter)
+# Also in the TSan configuration (scripts/sanitizer-build.sh tsan): the pool the Python Solver uses.
+screwik_add_test(core_workspace_pool_test SOURCES workspace_pool_test.cpp LIBS screwik::native)

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stop_token>
 #include <string>
 #include <vector>
 
 #include "screwik/joint_configuration.hpp"
+#include "screwik/model_file.hpp"
 #include "screwik/product_of_exponentials.hpp"
 #include "screwik/registry.hpp"
 #include "screwik/trajectory.hpp"
@@ -150,6 +152,34 @@ TEST(ContinuousJointTracking, APathAcrossPiComesOutContinuous) {
     EXPECT_LT(largest_step(trajectory.points[k].q, truth[k]), 1e-6) << "point " << k;
   }
   EXPECT_GT(trajectory.points.back().q[0], std::numbers::pi);
+}
+
+// A stop requested while a path is tracked, by accept as it refuses the 10th point's warm start:
+// the points before keep their solutions; that point's next attempt ends at once, and so does the
+// one attempt of every later point, all with status stopped (accept is not called again).
+TEST(StoppedTracking, ThePointInProgressAndEveryLaterOneAreStopped) {
+  const Robot robot = builtin_robot("ur5");
+  const Solver solver = make_solver("lm");
+  const Eigen::VectorXd start = Eigen::VectorXd::Constant(robot.dof(), 0.3);
+  const std::vector<TimedPose> path = line_from(robot, start, -Eigen::Vector3d::UnitZ(), 20.0, 40);
+  std::stop_source stop;
+  int accepted = 0;
+  SearchHooks hooks;
+  hooks.stop = stop.get_token();
+  hooks.accept = [&](const Eigen::Ref<const Eigen::VectorXd>&) {
+    if (++accepted < 10) return true;
+    stop.request_stop();
+    return false;
+  };
+  const Trajectory trajectory =
+      solve_trajectory(robot, path, solver, restart_bound(), start, {}, hooks);
+  EXPECT_EQ(accepted, 10);
+  ASSERT_EQ(trajectory.points.size(), path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    EXPECT_EQ(trajectory.points[i].status, i < 9 ? SolveStatus::kConverged : SolveStatus::kStopped)
+        << "point " << i;
+  }
+  EXPECT_EQ(trajectory.converged, 9);
 }
 
 }  // namespace

@@ -80,7 +80,8 @@ struct TrackingOptions {
 // wrong size, a jump_rad that is not positive or negative near restarts or radius. Every attempt
 // is a Solver::solve with `hooks` (search.hpp), so a point's solution has passed `accept` and
 // options.consistency_limits (around that attempt's seed); a point where every attempt was
-// refused is not converged.
+// refused is not converged. A stop (hooks.stop) ends the attempt in progress and every point from
+// there on makes a single attempt, which ends at once: those points have status stopped.
 Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& path,
                             const Solver& solver, const SolverOptions& options,
                             const Eigen::VectorXd& seed, const TrackingOptions& tracking,

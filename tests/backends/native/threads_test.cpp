@@ -1,14 +1,18 @@
 // One const Robot shared by two threads, each with its own Solver and workspace (the library's
-// threading contract, README "Lifetimes and workspaces"): every result must equal, bit for bit,
-// that of a serial run. The restart count binds (no time budget), so a run is deterministic. In
+// threading contract, README "Lifetimes and workspaces"), and by BatchSolver's threads: every
+// result must equal, bit for bit, that of a serial run; a batch stops from its progress and from
+// another thread. The restart count binds (no time budget), so a run is deterministic. In
 // the TSan configuration (scripts/sanitizer-build.sh tsan) this test is also the data-race check.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <stop_token>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "screwik/backends/native.hpp"
+#include "screwik/batch.hpp"
 #include "screwik/model_file.hpp"
 #include "screwik/objective.hpp"
 #include "screwik/random_targets.hpp"
@@ -66,6 +70,74 @@ TEST(NativeThreads, TwoThreadsSharingOneRobotGetTheSerialResults) {
     b.join();
     expect_identical(serial, first, chain + ", thread 1");
     expect_identical(serial, second, chain + ", thread 2");
+  }
+}
+
+// BatchSolver's pool: helper threads started for each batch, one workspace each, progress calls
+// serialised, reused from batch to batch. Results equal the serial ones.
+TEST(NativeThreads, BatchSolverThreadsWithProgressGetTheSerialResults) {
+  register_native_backends();
+  const Robot robot = builtin_robot("wam7r");
+  const std::vector<Target> targets = random_targets(robot, 12, 5, InitialGuess::kRandom);
+  const std::vector<SolveResult> serial = solve_all(robot, "lm", targets);
+  const Solver solver = make_solver("lm");
+  SolverOptions options;
+  options.max_restarts = 2;
+  std::size_t calls = 0, last = 0;
+  BatchControl control;
+  control.progress = [&](std::size_t done, std::size_t) {
+    ++calls;
+    last = done;
+  };
+  BatchSolver batch(solver, robot, 3);
+  std::vector<SolveResult> results;
+  for (int round = 0; round < 2; ++round) {
+    batch.solve(targets, options, results, control);
+    expect_identical(serial, results, "batch, round " + std::to_string(round));
+  }
+  EXPECT_EQ(calls, 2 * targets.size());
+  EXPECT_EQ(last, targets.size());
+}
+
+// The two ways a batch is stopped: from its progress, on a solving thread, and from another
+// thread (what Ctrl-C does from Python), while three threads solve. Each solve in progress ends
+// with status stopped, none is started after, and the batch says so.
+TEST(NativeThreads, ABatchStopsFromItsProgressAndFromAnotherThread) {
+  register_native_backends();
+  const Robot robot = builtin_robot("wam7r");
+  std::vector<Target> targets = random_targets(robot, 60, 6, InitialGuess::kRandom);
+  Eigen::Matrix4d unreachable = Eigen::Matrix4d::Identity();
+  unreachable(0, 3) = 100.0 * robot.length_scale();  // every restart of it runs to its end
+  for (std::size_t i = 0; i < targets.size(); i += 2) targets[i].pose = unreachable;
+  const Solver solver = make_solver("lm");
+  SolverOptions options;
+  options.max_restarts = 50;
+  BatchSolver batch(solver, robot, 3);
+  std::vector<SolveResult> results;
+  for (const bool from_progress : {true, false}) {
+    SCOPED_TRACE(from_progress ? "stopped from progress" : "stopped from another thread");
+    std::stop_source stop;
+    std::atomic<std::size_t> progressed{0};
+    BatchControl control;
+    control.stop = stop.get_token();
+    control.progress = [&](std::size_t done, std::size_t) {
+      progressed.store(done);
+      if (from_progress && done == 4) stop.request_stop();
+    };
+    std::jthread stopper;
+    if (!from_progress) {
+      stopper = std::jthread([&] {
+        while (progressed.load() < 4) std::this_thread::yield();
+        stop.request_stop();
+      });
+    }
+    const BatchSummary summary = batch.solve(targets, options, results, control);
+    EXPECT_TRUE(summary.stopped);
+    EXPECT_GE(summary.solved, 4u);
+    EXPECT_LT(summary.solved, targets.size());
+    std::size_t stopped = 0;
+    for (const SolveResult& result : results) stopped += result.status == SolveStatus::kStopped;
+    EXPECT_EQ(stopped, targets.size() - summary.solved);
   }
 }
 
