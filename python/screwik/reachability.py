@@ -10,9 +10,13 @@ time budget, so that a query's answer depends on its target alone: a serial run,
 and a W-worker run give equal arrays.
 
 Work goes out in chunks of voxels (solve_chunk); each worker builds its solver once, from the
-robot's model text (JSON), and needs only this package importable. Every chunk is written to
-<out>.chunks/ as it completes, so a run that is interrupted resumes where it stopped when started
-again with the same arguments; the map is assembled into <out> at the end and the chunks removed.
+robot's model text (JSON), and needs only this package importable. On Dask, a run's tasks are
+named by the hash of its settings and a token of its own, so runs sharing a scheduler never share
+a task. Every chunk is written to <out>.chunks/ as it completes, with the SHA-256 of its content
+and of the run's settings, so a run that is interrupted (Ctrl-C: exit status 130) resumes where it
+stopped when started again with the same arguments: every chunk already there is checked first,
+before any solving, and a truncated, changed or foreign one is an error naming its file. The map
+is assembled into <out> at the end and the chunks removed.
 
 The .npz holds (V = K**3 voxels, n joints):
     centers             (V, 3)  voxel centres, in the robot's length unit; voxel v = (i*K + j)*K + k
@@ -37,6 +41,8 @@ import os
 import pathlib
 import sys
 import time
+import uuid
+import zipfile
 
 import numpy as np
 
@@ -188,25 +194,36 @@ def _write_npz(path, arrays):
     os.replace(temporary, path)
 
 
+def _content_sha256(arrays):
+    """SHA-256 of the arrays: each one's name, dtype, shape and bytes, in the order of the names."""
+    digest = hashlib.sha256()
+    for key in sorted(arrays):
+        array = np.ascontiguousarray(arrays[key])
+        digest.update(f"{key}:{array.dtype.str}:{array.shape};".encode())
+        digest.update(array.tobytes())
+    return digest.hexdigest()
+
+
 class _ChunkStore:
-    """<out>.chunks/: state.json (what the run computes) and chunk-NNNNNN.npz, one per chunk."""
+    """<out>.chunks/: chunk-NNNNNN.npz, one per chunk, each with the SHA-256 of the run's state
+    (run_sha256) and of its own content (sha256), and state.json (what the run computes), written
+    with the first chunk, so that a run that fails before it leaves nothing that refuses the
+    next one."""
 
     def __init__(self, out, state):
         self.folder = pathlib.Path(str(out) + ".chunks")
         self.state = state
-        state_file = self.folder / "state.json"
-        if state_file.exists():
+        self.state_file = self.folder / "state.json"
+        self.run_sha256 = hashlib.sha256(json.dumps(state, sort_keys=True).encode()).hexdigest()
+        if self.state_file.exists():
             try:
-                stored = json.loads(state_file.read_text())
+                stored = json.loads(self.state_file.read_text())
             except (OSError, ValueError) as error:
-                raise ValueError(f"{state_file}: unreadable ({error}); delete {self.folder} to "
-                                 "start again") from error
+                raise ValueError(f"{self.state_file}: unreadable ({error}); delete {self.folder} "
+                                 "to start again") from error
             if stored != state:
                 raise ValueError(f"{self.folder} holds the chunks of a run with other settings "
-                                 f"({state_file}); delete it, or use another --out")
-        else:
-            self.folder.mkdir(parents=True, exist_ok=True)
-            state_file.write_text(json.dumps(state, sort_keys=True, indent=1))
+                                 f"({self.state_file}); delete it, or use another --out")
 
     def path(self, index):
         return self.folder / f"chunk-{index:06d}.npz"
@@ -215,28 +232,43 @@ class _ChunkStore:
         return [i for i in range(count) if self.path(i).exists()]
 
     def write(self, index, arrays):
-        _write_npz(self.path(index), arrays)
+        self.folder.mkdir(parents=True, exist_ok=True)
+        stored = dict(arrays, run_sha256=np.array(self.run_sha256))
+        _write_npz(self.path(index), dict(stored, sha256=np.array(_content_sha256(stored))))
+        if not self.state_file.exists():
+            self.state_file.write_text(json.dumps(self.state, sort_keys=True, indent=1))
 
     def read(self, index, voxels, orientations, dof):
+        """The chunk's arrays, checked: readable, every field of its shape, of this run's settings
+        and unchanged since it was written (its SHA-256); else ValueError naming the file."""
         path = self.path(index)
+        again = "delete it to solve it again"
         try:
             with np.load(path) as data:
                 arrays = {key: data[key] for key in data.files}
-        except (OSError, ValueError) as error:
-            raise ValueError(f"{path}: unreadable chunk ({error}); delete it to solve it again")
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
+            raise ValueError(f"{path}: unreadable chunk ({type(error).__name__}: {error}); "
+                             f"{again}") from error
         expected = {"reachable": (voxels, orientations), "manipulability": (voxels,),
-                    "best_q": (voxels, dof), "best_orientation": (voxels,)}
+                    "best_q": (voxels, dof), "best_orientation": (voxels,), "run_sha256": (),
+                    "sha256": ()}
         for key, shape in expected.items():
             if key not in arrays or arrays[key].shape != shape:
-                raise ValueError(f"{path}: field '{key}' missing or not of shape {shape}; delete "
-                                 "it to solve it again")
+                raise ValueError(f"{path}: field '{key}' missing or not of shape {shape}; {again}")
+        stored = str(arrays.pop("sha256"))
+        if _content_sha256(arrays) != stored:
+            raise ValueError(f"{path}: its content does not match its SHA-256 (the file was "
+                             f"changed after it was written); {again}")
+        if str(arrays.pop("run_sha256")) != self.run_sha256:
+            raise ValueError(f"{path}: a chunk of a run with other settings; {again}, or use "
+                             "another --out")
         return arrays
 
     def remove(self):
         """Removes the folder: the chunks, any chunk a killed run left half-written, the state."""
         for path in self.folder.glob("chunk-*"):
             path.unlink()
-        (self.folder / "state.json").unlink()
+        self.state_file.unlink(missing_ok=True)
         self.folder.rmdir()
 
 
@@ -245,7 +277,10 @@ def _run_serial(jobs, on_done):
         on_done(index, solve_chunk(*args))
 
 
-def _run_dask(jobs, on_done, workers, scheduler):
+def _run_dask(jobs, on_done, workers, scheduler, key_prefix):
+    """Each job is submitted under key_prefix + its index: a prefix of its own keeps a run's tasks
+    apart from those of any other run on the same scheduler (the scheduler takes a key it already
+    holds for the same task)."""
     from dask.distributed import Client, LocalCluster, as_completed
 
     cluster = None
@@ -258,11 +293,14 @@ def _run_dask(jobs, on_done, workers, scheduler):
     try:
         futures = {}
         for index, args in jobs:
-            future = client.submit(solve_chunk, *args, key=f"screwik-reachability-{index}",
-                                   pure=False)
+            future = client.submit(solve_chunk, *args, key=f"{key_prefix}{index}", pure=False)
             futures[future] = index
-        for future in as_completed(futures):
-            on_done(futures.pop(future), future.result())  # popped: its result is freed
+        try:
+            for future in as_completed(futures):
+                on_done(futures.pop(future), future.result())  # popped: its result is freed
+        except BaseException:  # KeyboardInterrupt too: the scheduler drops the tasks not done
+            client.cancel(list(futures))
+            raise
     finally:
         client.close()
         if cluster is not None:
@@ -309,8 +347,11 @@ def build_map(robot, voxels, orientations, out, workers=0, scheduler=None, chain
     count = math.ceil(len(centers) / chunk_voxels)
     store = _ChunkStore(out, {"settings": settings, "chunk_voxels": chunk_voxels,
                               "chunks": count})
-    done = set(store.done(count))
     bounds = [(i * chunk_voxels, min(len(centers), (i + 1) * chunk_voxels)) for i in range(count)]
+    done = set(store.done(count))
+    # Every chunk already on disk is checked before any solving, so a bad one fails at once.
+    for i in sorted(done):
+        store.read(i, bounds[i][1] - bounds[i][0], orientations, robot.dof)
     jobs = [(i, (model_text, solver.name, options, centers[a:b], quaternions))
             for i, (a, b) in enumerate(bounds) if i not in done]
     if done and progress:
@@ -326,7 +367,9 @@ def build_map(robot, voxels, orientations, out, workers=0, scheduler=None, chain
         if scheduler is None and workers == 0:
             _run_serial(jobs, on_done)
         else:
-            _run_dask(jobs, on_done, workers, scheduler)
+            # The run's settings (their hash) and a token of its own name its tasks.
+            _run_dask(jobs, on_done, workers, scheduler,
+                      f"screwik-reachability-{store.run_sha256[:16]}-{uuid.uuid4().hex}-")
     chunks = [store.read(i, b - a, orientations, robot.dof) for i, (a, b) in enumerate(bounds)]
     arrays = {key: np.concatenate([chunk[key] for chunk in chunks]) for key in chunks[0]}
     reachable = arrays["reachable"]
@@ -429,6 +472,9 @@ def main(argv=None):
             plot_map(result, args.plot)
     except (ValueError, OSError) as error:
         parser.exit(2, f"{parser.prog}: error: {error}\n")
+    except KeyboardInterrupt:
+        parser.exit(130, f"\n{parser.prog}: interrupted; the chunks solved are kept in "
+                         f"{args.out}.chunks, and the same command resumes from them\n")
     if not args.quiet:
         queries = result["reachable"].size
         sys.stderr.write(

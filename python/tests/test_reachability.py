@@ -6,9 +6,11 @@ finally block, and every wait has a timeout."""
 
 import json
 import os
+import pathlib
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -171,39 +173,51 @@ def test_a_scheduler_and_two_worker_processes_give_the_same_map(serial_map, tmp_
             stop(process)
 
 
-def test_a_killed_run_resumes_to_the_uninterrupted_map(ur5, tmp_path):
-    # One voxel per chunk and many restarts, so that the run is still going when it is killed (a
-    # sanitized build is slow enough with fewer).
-    restarts = int(300 / TIME_SCALE)
-    args = ["--robot", "ur5", "--voxels", str(VOXELS), "--orientations", "8", "--workers", "0",
-            "--chunk-voxels", "1", "--max-restarts", str(restarts)]
-    out = tmp_path / "map.npz"
-    chunks = tmp_path / "map.npz.chunks"
-    process = subprocess.Popen([sys.executable, "-m", "screwik.reachability", *args, "--out",
-                                str(out)], stdout=subprocess.DEVNULL,
-                               stderr=subprocess.DEVNULL)
+# A serial run of one voxel per chunk with many restarts, so that it is still going when it is
+# killed or interrupted (a sanitized build is slow enough with fewer).
+SLOW_RUN = ["--robot", "ur5", "--voxels", str(VOXELS), "--orientations", "8", "--workers", "0",
+            "--chunk-voxels", "1", "--max-restarts", str(int(300 / TIME_SCALE))]
+
+
+def chunks_in(folder):
+    return len(list(folder.glob("chunk-*[0-9].npz")))
+
+
+def stopped_after_three_chunks(out, signal_number):
+    """Runs SLOW_RUN to out, sends it signal_number once 3 chunks are on disk, and returns its exit
+    status and stderr."""
+    process = subprocess.Popen([sys.executable, "-m", "screwik.reachability", *SLOW_RUN, "--out",
+                                str(out)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                               text=True)
     try:
         deadline = time.monotonic() + WAIT_S
-        while len(list(chunks.glob("chunk-*[0-9].npz"))) < 3:
-            assert process.poll() is None, "the run ended before it could be killed"
+        while chunks_in(pathlib.Path(str(out) + ".chunks")) < 3:
+            assert process.poll() is None, "the run ended before it could be stopped"
             assert time.monotonic() < deadline
             time.sleep(0.005)
-        process.send_signal(signal.SIGKILL)
-        process.wait(timeout=10)
+        process.send_signal(signal_number)
+        _, stderr = process.communicate(timeout=WAIT_S)
     finally:
         stop(process)
+    return process.returncode, stderr
+
+
+def test_a_killed_run_resumes_to_the_uninterrupted_map(ur5, tmp_path):
+    out = tmp_path / "map.npz"
+    chunks = tmp_path / "map.npz.chunks"
+    stopped_after_three_chunks(out, signal.SIGKILL)
     assert not out.exists(), "the run finished before it was killed"
-    before = len(list(chunks.glob("chunk-*[0-9].npz")))
+    before = chunks_in(chunks)
     assert 3 <= before < VOXELS**3
 
-    finish = run_command(*args, "--out", str(out))
+    finish = run_command(*SLOW_RUN, "--out", str(out))
     assert finish.returncode == 0, finish.stderr
     resumed = int(finish.stderr.split("resuming, ")[1].split(" of ")[0])
     assert before <= resumed < VOXELS**3
     assert not chunks.exists()
 
     whole = tmp_path / "whole.npz"
-    again = run_command(*args, "--out", str(whole), "--quiet")
+    again = run_command(*SLOW_RUN, "--out", str(whole), "--quiet")
     assert again.returncode == 0, again.stderr
     with np.load(out) as a, np.load(whole) as b:
         assert_maps_equal(a, b)
@@ -235,3 +249,169 @@ def test_the_plot_is_written(serial_map, tmp_path):
     path = tmp_path / "map.png"
     reachability.plot_map(serial_map, path)
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+class _Interrupted(Exception):
+    pass
+
+
+def _failing_after(calls):
+    """solve_chunk that solves `calls` chunks, then raises _Interrupted (a run that fails)."""
+    real = reachability.solve_chunk
+    count = [0]
+
+    def solve(*args):
+        if count[0] == calls:
+            raise _Interrupted()
+        count[0] += 1
+        return real(*args)
+
+    return solve
+
+
+def _counting():
+    real = reachability.solve_chunk
+    calls = []
+
+    def solve(*args):
+        calls.append(1)
+        return real(*args)
+
+    return solve, calls
+
+
+def _partial_run(ur5, out, monkeypatch, chunks=2):
+    """A serial run of 3**3 voxels in chunks of 4 that fails after `chunks` chunks."""
+    monkeypatch.setattr(reachability, "solve_chunk", _failing_after(chunks))
+    with pytest.raises(_Interrupted):
+        reachability.build_map(ur5, 3, 4, out, workers=0, chunk_voxels=4, progress=False)
+    monkeypatch.undo()
+    folder = out.parent / (out.name + ".chunks")
+    assert sorted(p.name for p in folder.glob("chunk-*")) == \
+        [f"chunk-{i:06d}.npz" for i in range(chunks)]
+    return folder
+
+
+def test_a_truncated_chunk_is_named_before_any_solving(ur5, tmp_path, monkeypatch):
+    out = tmp_path / "map.npz"
+    folder = _partial_run(ur5, out, monkeypatch)
+    chunk = folder / "chunk-000001.npz"
+    chunk.write_bytes(chunk.read_bytes()[:200])
+    solve, calls = _counting()
+    monkeypatch.setattr(reachability, "solve_chunk", solve)
+    with pytest.raises(ValueError, match=r"chunk-000001\.npz: unreadable chunk"):
+        reachability.build_map(ur5, 3, 4, out, workers=0, chunk_voxels=4, progress=False)
+    assert calls == []
+
+
+def test_a_changed_chunk_fails_its_hash_before_any_solving(ur5, tmp_path, monkeypatch):
+    out = tmp_path / "map.npz"
+    folder = _partial_run(ur5, out, monkeypatch)
+    chunk = folder / "chunk-000000.npz"
+    with np.load(chunk) as data:
+        arrays = {key: data[key] for key in data.files}
+    arrays["reachable"] = ~arrays["reachable"]  # valid shapes, other values
+    np.savez(chunk, **arrays)
+    solve, calls = _counting()
+    monkeypatch.setattr(reachability, "solve_chunk", solve)
+    with pytest.raises(ValueError, match=r"chunk-000000\.npz: its content does not match"):
+        reachability.build_map(ur5, 3, 4, out, workers=0, chunk_voxels=4, progress=False)
+    assert calls == []
+    # Intact chunks are resumed from: only the 5 chunks not on disk are solved (7 in all).
+    chunk.unlink()
+    result = reachability.build_map(ur5, 3, 4, out, workers=0, chunk_voxels=4, progress=False)
+    assert len(calls) == 6
+    whole = reachability.build_map(ur5, 3, 4, tmp_path / "whole.npz", workers=0, chunk_voxels=4,
+                                   progress=False)
+    assert_maps_equal(result, whole)
+
+
+def test_a_run_that_fails_before_its_first_chunk_blocks_no_later_run(ur5, tmp_path,
+                                                                      monkeypatch):
+    out = tmp_path / "map.npz"
+    monkeypatch.setattr(reachability, "solve_chunk", _failing_after(0))
+    with pytest.raises(_Interrupted):
+        reachability.build_map(ur5, 2, 2, out, workers=0, progress=False)
+    monkeypatch.undo()
+    assert not (tmp_path / "map.npz.chunks" / "state.json").exists()
+    # Other settings, the same output: not refused.
+    reachability.build_map(ur5, 2, 3, out, workers=0, max_restarts=2, progress=False)
+    assert out.exists()
+
+
+def test_ctrl_c_stops_a_serial_map_within_its_chunk(ur5, tmp_path, monkeypatch):
+    # One chunk of 4**3 voxels x 8 orientations: the interrupt must stop the solve_batch of that
+    # chunk, not wait for its end. The solves are counted by a progress hook.
+    solved = [0]
+    real = reachability._solver
+
+    class Counted:
+        def __init__(self, solver):
+            self.solver, self.robot = solver, solver.robot
+
+        def solve_batch(self, targets, threads):
+            def progress(done, total):
+                solved[0] += 1
+                if solved[0] == 3:
+                    os.kill(os.getpid(), signal.SIGINT)
+            return self.solver.solve_batch(targets, threads=threads, progress=progress)
+
+    monkeypatch.setattr(reachability, "_solver", lambda *args: Counted(real(*args)))
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            reachability.build_map(ur5, 4, 8, tmp_path / "map.npz", workers=0, chunk_voxels=64,
+                                   max_restarts=200, progress=False)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert 3 <= solved[0] < 4**3 * 8 // 4
+    assert not (tmp_path / "map.npz").exists()
+    assert not (tmp_path / "map.npz.chunks" / "state.json").exists()
+
+
+def test_two_runs_on_one_scheduler_get_their_own_maps(serial_map, ur5, tmp_path):
+    # Two runs at once, of the same grid with other restarts, on a scheduler and two workers
+    # started here; each must get its own map, equal to its serial one.
+    runs = {"few": {"max_restarts": 0}, "many": {"max_restarts": 10}}
+    serial = {"many": serial_map,
+              "few": reachability.build_map(ur5, VOXELS, ORIENTATIONS, tmp_path / "few-serial.npz",
+                                            workers=0, progress=False, **runs["few"])}
+    assert serial["few"]["reachable"].sum() < serial["many"]["reachable"].sum()
+    results, errors = {}, []
+
+    def run(name, address):
+        try:
+            results[name] = reachability.build_map(
+                ur5, VOXELS, ORIENTATIONS, tmp_path / f"{name}.npz", scheduler=address,
+                chunk_voxels=4,
+                progress=False, **runs[name])
+        except Exception as error:  # reported below, on the test's thread
+            errors.append(error)
+
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, protocol="tcp://",
+                      host="127.0.0.1",
+                      dashboard_address=None) as cluster:
+        threads = [threading.Thread(target=run, args=(name, cluster.scheduler_address))
+                   for name in runs]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join(timeout=WAIT_S)
+        assert not any(thread.is_alive() for thread in threads)
+    assert errors == []
+    for name in runs:
+        assert_maps_equal(results[name], serial[name])
+        settings = json.loads(str(results[name]["settings"]))
+        assert settings["options"]["max_restarts"] == runs[name]["max_restarts"]
+
+
+def test_ctrl_c_ends_the_command_with_130_keeping_its_chunks(tmp_path):
+    out = tmp_path / "map.npz"
+    status, stderr = stopped_after_three_chunks(out, signal.SIGINT)
+    assert status == 130, stderr
+    assert "interrupted" in stderr and "Traceback" not in stderr
+    assert not out.exists()
+    assert 3 <= chunks_in(tmp_path / "map.npz.chunks") < VOXELS**3
+    assert (tmp_path / "map.npz.chunks" / "state.json").exists()
