@@ -910,8 +910,7 @@ Goals.
 seeds: None (every target from robot.nominal_configuration()), an (N, dof) array, or a list of N
 entries, each None or dof values.
 threads: how many threads solve (None: every core). Each target is solved exactly as solve()
-would solve it (KDL backends: in the short slices of a run that can be stopped, see Ctrl-C), so
-without a time budget the results are identical for any thread count.
+would solve it, so without a time budget the results are identical for any thread count.
 progress: called as progress(done, total) after each target (from a solving thread, with the
 GIL); returning False stops the batch (the targets in progress and those not started get status
 'stopped'), an exception stops it and is raised here.
@@ -920,8 +919,8 @@ with the GIL held.
 Every target and seed is checked before solving (ValueError naming targets[i] or seeds[i]); the
 GIL is released while solving.
 Ctrl-C (a KeyboardInterrupt pending on the main thread, checked every 50 ms) stops the batch: each
-solve in progress ends within one iteration of its backend (KDL: one slice of at most 10, so KDL
-runs here in such slices), no other is started, and KeyboardInterrupt is raised.)")
+solve in progress ends within one iteration of its backend (KDL: one slice, at most 50), no other
+is started, and KeyboardInterrupt is raised.)")
       .def(
           "solve_trajectory", &PySolver::solve_trajectory, py::arg("times"), py::arg("poses"),
           py::arg("seed") = py::none(), py::arg("jump_rad") = TrackingOptions{}.jump_rad,

@@ -160,6 +160,22 @@ def test_batch_results_are_verified_by_fk(rng):
                                    pose_errors(robot, batch.q[i], target), atol=1e-12)
 
 
+@pytest.mark.parametrize("chain", ["kdl-lma", "kdl-nr-jl"])
+def test_a_kdl_batch_that_can_be_stopped_solves_as_solve_does(chain, ur5, rng):
+    # A batch can always be stopped (Ctrl-C), so KDL runs it in the slices of a run that can be
+    # stopped: they must be those of solve(), or LMA loses its successes.
+    if chain not in screwik.backends():
+        pytest.skip(f"this build has no {chain}")
+    solver = screwik.Solver(ur5, chain, max_restarts=0, tol_rot=1e-5,
+                            tol_pos=1e-5 * ur5.length_scale)
+    targets = reachable_targets(ur5, rng, 40)
+    batch = solver.solve_batch(targets, threads=2)
+    alone = [solver.solve(target) for target in targets]
+    assert batch.converged.mean() > 0.5
+    assert list(batch.converged) == [result.converged for result in alone]
+    np.testing.assert_array_equal(batch.q, [result.q for result in alone])
+
+
 def test_batch_equals_single_solves_and_is_the_same_on_one_and_two_threads(ur5, rng):
     # No time budget: the restart bound binds, so results are reproducible bit for bit.
     solver = screwik.Solver(ur5, max_restarts=20)

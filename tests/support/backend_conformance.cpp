@@ -197,8 +197,8 @@ TEST_P(BackendTest, ReportsTheTimeLimitWhenTheBudgetIsSpent) {
 }
 
 // A stop (RunOptions::stop) requested before the run ends it at its first check: no iteration,
-// or at most one unit of work (KDL's slice of at most 10 iterations, NLopt's first evaluations),
-// on an unreachable goal at tolerances of 0 and a billion iterations. (A stop from another thread
+// or at most one unit of work (NLopt's first evaluations; KDL checks before its first slice), on
+// an unreachable goal at tolerances of 0 and a billion iterations. (A stop from another thread
 // during a run: search_test.cpp.)
 TEST_P(BackendTest, AStopRequestedBeforeTheRunEndsIt) {
   const Robot robot = builtin_robot("wam7r");

@@ -35,7 +35,7 @@ struct SearchHooks {
   // A stop requested from any thread ends the search, with status stopped (the result keeps the
   // best solution found so far, if any, in q). Each backend honours it within its own unit of work:
   // the native backends and Ceres within one iteration, NLopt within one objective evaluation,
-  // KDL within one slice of at most 10 iterations.
+  // KDL within one slice of at most 50 iterations.
   std::stop_token stop;
 };
 

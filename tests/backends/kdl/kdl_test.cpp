@@ -231,24 +231,25 @@ TEST_P(KdlBackendTest, RecordsATraceEntryPerSlice) {
 }
 
 // A run that can be stopped (RunOptions::stop) checks the stop between slices of at most
-// kStoppableSliceIterations, whatever slice_iterations says: a stop ends it within 10 iterations.
-// Unreachable at tolerances of 0, the run goes to its limit, one trace entry per slice.
-TEST_P(KdlBackendTest, ARunThatCanBeStoppedSlicesAtMostTenIterations) {
+// kStoppableSliceIterations, whatever slice_iterations says: a stop ends it within 50 iterations,
+// the default slice. Unreachable at tolerances of 0, the run goes to its limit, one trace entry
+// per slice.
+TEST_P(KdlBackendTest, ARunThatCanBeStoppedSlicesAtMostFiftyIterations) {
   const Robot robot = builtin_robot("wam7r");
   const auto& paper = test::paper_robot("wam7r");
   const Eigen::Matrix4d far = test::out_of_reach(paper.T_goal_computed);
-  RunOptions options = test::to_the_iteration_limit(200);
+  RunOptions options = test::to_the_iteration_limit(400);
   options.record_trace = true;
   std::stop_source never;
   options.stop = never.get_token();
-  const SolveResult result = backend(KdlOptions{.slice_iterations = 50})
+  const SolveResult result = backend(KdlOptions{.slice_iterations = 200})
                                  ->solve(Objective(robot, far), paper.theta_in.at("in"), options);
-  ASSERT_GT(result.iterations, 10)
+  ASSERT_GT(result.iterations, 50)
       << "the test needs a run longer than a slice: " << result.brief_report();
   for (std::size_t k = 1; k < result.trace.size(); ++k) {
     EXPECT_LE(result.trace[k].iteration - result.trace[k - 1].iteration, kStoppableSliceIterations);
   }
-  EXPECT_EQ(kStoppableSliceIterations, 10);
+  EXPECT_EQ(kStoppableSliceIterations, KdlOptions{}.slice_iterations);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kdl, KdlBackendTest, ::testing::Values("kdl-nr-jl", "kdl-lma"));

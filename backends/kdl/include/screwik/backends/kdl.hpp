@@ -20,6 +20,9 @@
 // full slice (timed from the workspace's earlier slices), so that a run overruns its budget by
 // at most about one iteration. A run that can be stopped (RunOptions::stop, SearchHooks::stop)
 // uses slices of at most kStoppableSliceIterations, and ends within one slice of the request.
+// That bound is the default slice, so that a run that can be stopped (every Python batch and
+// trajectory, for Ctrl-C) solves as one that cannot: LMA in slices of 10 converged on none of
+// 300 random UR5 targets at Err_R <= 1e-5, against 88 % in slices of 50 (docs/benchmark.md).
 //
 // KDL's own eps is set from our tolerances so that KDL does not stop before they hold: NR_JL
 // tests each twist component, so eps = min(tol_pos/√3, tol_rot/√6); LMA tests the weighted twist
@@ -53,7 +56,7 @@ namespace screwik {
 void register_kdl_backends(BackendRegistry& registry = BackendRegistry::global());
 
 // The longest slice of a run that can be stopped: a stop ends it within this many iterations.
-inline constexpr int kStoppableSliceIterations = 10;
+inline constexpr int kStoppableSliceIterations = 50;
 
 // kdl-nr-jl's and kdl-lma's options.
 struct KdlOptions {
