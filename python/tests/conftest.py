@@ -1,9 +1,14 @@
 """Shared fixtures: the repository's model files and a numpy forward kinematics written from the
 paper's equations (an independent truth for Robot.fk)."""
 
+import functools
+import itertools
 import json
 import os
 import pathlib
+import signal
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -90,3 +95,34 @@ def native_environment():
     that gives /usr/bin/python3 a sanitizer runtime (an ASan executable links its own, and refuses
     to start beside another)."""
     return {key: value for key, value in os.environ.items() if key != "LD_PRELOAD"}
+
+
+class InterruptAfter:
+    """Counts the solutions by an accept hook written in C (partial(next, count)): it runs no
+    bytecode, so no signal handler runs inside it on whatever thread calls it, and only the call
+    under test can turn the signal into KeyboardInterrupt. A thread of its own sends SIGINT to this
+    process once k were counted."""
+
+    def __init__(self, k):
+        self.counter = itertools.count(1)
+        self.accept = functools.partial(next, self.counter)
+        self.k = k
+        self.finished = threading.Event()
+        self.watcher = threading.Thread(target=self.watch)
+
+    def calls(self):
+        return int(repr(self.counter)[len("count("):-1]) - 1
+
+    def watch(self):
+        while self.calls() < self.k and not self.finished.is_set():
+            time.sleep(0.001)
+        if not self.finished.is_set():
+            os.kill(os.getpid(), signal.SIGINT)
+
+    def __enter__(self):
+        self.watcher.start()
+        return self
+
+    def __exit__(self, *exception):
+        self.finished.set()
+        self.watcher.join()

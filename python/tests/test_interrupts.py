@@ -1,35 +1,19 @@
-"""Ctrl-C stops every long call: a KeyboardInterrupt (SIGINT sent to this process from a hook,
-after a few solves) ends solve_batch and solve_trajectory after far fewer solves than they were
-given, raises KeyboardInterrupt, and leaves the Solver usable. Solves are counted, not timed."""
+"""Ctrl-C stops every long call: a KeyboardInterrupt (SIGINT sent to this process while the call
+runs, once a few solves are done) ends solve_batch and solve_trajectory after far fewer solves
+than they were given, raises KeyboardInterrupt, and leaves the Solver usable. Solves are counted,
+not timed."""
 
-import os
 import signal
-import threading
 
 import numpy as np
 import pytest
 
 import screwik
+from conftest import InterruptAfter
 
 # Restarts of every solve: a pose the UR5 cannot reach (unreachable_pose) runs all of them, about
 # 5 ms in a Release build.
 RESTARTS = 200
-
-
-class InterruptAt:
-    """A hook that counts its calls (from any thread) and sends SIGINT to this process at the
-    k-th; it answers `answer`."""
-
-    def __init__(self, k, answer=True):
-        self.k, self.answer, self.calls = k, answer, 0
-        self.lock = threading.Lock()
-
-    def __call__(self, *args):
-        with self.lock:
-            self.calls += 1
-            if self.calls == self.k:
-                os.kill(os.getpid(), signal.SIGINT)
-        return self.answer
 
 
 @pytest.fixture(autouse=True)
@@ -50,26 +34,17 @@ def unreachable_pose():
 
 
 def test_ctrl_c_stops_solve_batch(ur5):
-    solver = screwik.Solver(ur5, max_restarts=RESTARTS)
-    count = 2000  # about 5 s on two threads, uninterrupted
-    progress = InterruptAt(4)
-    with pytest.raises(KeyboardInterrupt):
-        solver.solve_batch(np.array([unreachable_pose()] * count), threads=2, progress=progress)
-    assert 4 <= progress.calls < count // 10
-    # The batch's threads have ended, and the Solver solves again.
-    assert solver.solve(reachable_pose(ur5)).converged
-    assert solver.solve_batch(np.array([reachable_pose(ur5)] * 3), threads=2).converged.all()
-
-
-def test_ctrl_c_stops_solve_batch_without_progress(ur5):
     # Reachable and unreachable targets by turns: accept counts the reachable ones solved.
     solver = screwik.Solver(ur5, max_restarts=RESTARTS)
-    count = 2000
-    accept = InterruptAt(4)
+    count = 2000  # about 5 s on two threads, uninterrupted
+    targets = np.array([reachable_pose(ur5), unreachable_pose()] * (count // 2))
     with pytest.raises(KeyboardInterrupt):
-        solver.solve_batch(np.array([reachable_pose(ur5), unreachable_pose()] * (count // 2)),
-                           threads=2, accept=accept)
-    assert 4 <= accept.calls < count // 20
+        with InterruptAfter(4) as interrupt:
+            solver.solve_batch(targets, threads=2, accept=interrupt.accept)
+    assert 4 <= interrupt.calls() < count // 20
+    # The batch's threads have ended, and the Solver solves again.
+    assert solver.solve(reachable_pose(ur5)).converged
+    assert solver.solve_batch(targets[:4], threads=2).converged.tolist() == [True, False] * 2
 
 
 def test_ctrl_c_stops_solve_trajectory(ur5):
@@ -80,9 +55,9 @@ def test_ctrl_c_stops_solve_trajectory(ur5):
     poses = np.array([reachable_pose(ur5), unreachable_pose()] * (count // 2))
     times = np.arange(count, dtype=float)
     seed = ur5.nominal_configuration() + 0.3
-    accept = InterruptAt(2)
     with pytest.raises(KeyboardInterrupt):
-        solver.solve_trajectory(times, poses, seed=seed, accept=accept)
-    assert 2 <= accept.calls < count // 20
+        with InterruptAfter(2) as interrupt:
+            solver.solve_trajectory(times, poses, seed=seed, accept=interrupt.accept)
+    assert 2 <= interrupt.calls() < count // 20
     track = solver.solve_trajectory(times[:4], poses[:4], seed=seed, accept=lambda q: True)
     assert list(track.converged) == [True, False, True, False]

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import screwik
-from conftest import TIME_SCALE
+from conftest import TIME_SCALE, InterruptAfter
 from screwik import reachability
 
 VOXELS = 5
@@ -341,30 +341,27 @@ def test_a_run_that_fails_before_its_first_chunk_blocks_no_later_run(ur5, tmp_pa
 
 def test_ctrl_c_stops_a_serial_map_within_its_chunk(ur5, tmp_path, monkeypatch):
     # One chunk of 4**3 voxels x 8 orientations: the interrupt must stop the solve_batch of that
-    # chunk, not wait for its end. The solves are counted by a progress hook.
-    solved = [0]
+    # chunk, not wait for its end. accept counts the queries solved.
     real = reachability._solver
+    interrupt = InterruptAfter(3)
 
     class Counted:
         def __init__(self, solver):
             self.solver, self.robot = solver, solver.robot
 
         def solve_batch(self, targets, threads):
-            def progress(done, total):
-                solved[0] += 1
-                if solved[0] == 3:
-                    os.kill(os.getpid(), signal.SIGINT)
-            return self.solver.solve_batch(targets, threads=threads, progress=progress)
+            return self.solver.solve_batch(targets, threads=threads, accept=interrupt.accept)
 
     monkeypatch.setattr(reachability, "_solver", lambda *args: Counted(real(*args)))
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
         with pytest.raises(KeyboardInterrupt):
-            reachability.build_map(ur5, 4, 8, tmp_path / "map.npz", workers=0, chunk_voxels=64,
-                                   max_restarts=200, progress=False)
+            with interrupt:
+                reachability.build_map(ur5, 4, 8, tmp_path / "map.npz", workers=0,
+                                       chunk_voxels=64, max_restarts=200, progress=False)
     finally:
         signal.signal(signal.SIGINT, previous)
-    assert 3 <= solved[0] < 4**3 * 8 // 4
+    assert 3 <= interrupt.calls() < 50  # of the 204 an uninterrupted run solves
     assert not (tmp_path / "map.npz").exists()
     assert not (tmp_path / "map.npz.chunks" / "state.json").exists()
 
