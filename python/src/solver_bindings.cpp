@@ -19,6 +19,7 @@
 
 #include "bindings.hpp"
 #include "conversions.hpp"
+#include "interrupt.hpp"
 #include "screwik/batch.hpp"
 #include "screwik/error.hpp"
 #include "screwik/goal.hpp"
@@ -29,6 +30,7 @@
 #include "screwik/search.hpp"
 #include "screwik/selection.hpp"
 #include "screwik/trajectory.hpp"
+#include "screwik/workspace_pool.hpp"
 
 namespace screwik::python {
 
@@ -324,7 +326,7 @@ class PySolver {
     BackendSettings settings;
     options_ = solver_options(*robot_, kwargs, settings);
     if (!settings.empty()) solver_ = make_solver(chain, settings);
-    idle_.push_back(solver_.make_workspace(*robot_));  // checks that every backend takes the robot
+    pool_ = std::make_unique<WorkspacePool>(solver_, *robot_);  // every backend takes the robot
   }
 
   const RobotPtr& robot() const { return robot_; }
@@ -414,13 +416,11 @@ class PySolver {
     }
 
     std::vector<SolveResult> results;
-    std::stop_source stop;
+    std::stop_source stop;  // Ctrl-C (run_interruptible), or progress
     std::optional<py::error_already_set> progress_error;
     BatchControl control;
+    control.stop = stop.get_token();
     if (!progress.is_none()) {
-      // Only progress can stop a batch: without it the solves get no stop token, which keeps KDL's
-      // slices at their full length (a run that can be stopped slices them at 10 iterations).
-      control.stop = stop.get_token();
       control.progress = [&](std::size_t done, std::size_t total) {
         py::gil_scoped_acquire acquire;
         if (progress_error) return;
@@ -434,11 +434,10 @@ class PySolver {
       };
     }
     BatchSummary summary;
-    {
-      py::gil_scoped_release release;
+    run_interruptible(stop, [&] {
       BatchSolver solver(solver_, *robot_, thread_count);
       summary = solver.solve(batch, options, results, control, hooks);
-    }
+    });
     if (progress_error) throw std::move(*progress_error);
     return batch_result(results, summary);
   }
@@ -470,7 +469,8 @@ class PySolver {
                                     const py::handle& near_restarts,
                                     const py::handle& near_radius_rad,
                                     const py::handle& point_budget_ms,
-                                    const py::handle& path_budget_ms) const {
+                                    const py::handle& path_budget_ms,
+                                    const py::handle& accept) const {
     TrackingOptions tracking;
     tracking.jump_rad = option_number(jump_rad, "jump_rad");
     tracking.near_restarts = option_integer<int>(near_restarts, "near_restarts");
@@ -496,13 +496,16 @@ class PySolver {
     }
     const Eigen::VectorXd q0 =
         seed.is_none() ? robot_->nominal_configuration() : joint_vector(*robot_, seed, "seed");
+    const SearchHooks hooks = python_hooks(accept, py::none());
+    std::stop_source stop;
+    SolverOptions options = options_;
+    options.stop = stop.get_token();
     Trajectory trajectory;
-    {
-      py::gil_scoped_release release;
-      // InputError (a path of one pose, times that do not increase) is ValueError once the GIL
-      // is back.
-      trajectory = screwik::solve_trajectory(*robot_, path, solver_, options_, q0, tracking);
-    }
+    // InputError (a path of one pose, times that do not increase) is ValueError once the GIL is
+    // back.
+    run_interruptible(stop, [&] {
+      trajectory = screwik::solve_trajectory(*robot_, path, solver_, options, q0, tracking, hooks);
+    });
     return trajectory_result(trajectory);
   }
 
@@ -527,32 +530,10 @@ class PySolver {
     const Objective objective(*robot_, goal);
     {
       py::gil_scoped_release release;
-      std::unique_ptr<Solver::Workspace> ws = take_workspace();
-      try {
-        run(objective, q0, *ws);
-      } catch (...) {
-        give_back(std::move(ws));  // a hook's exception leaves the workspace usable
-        throw;
-      }
-      give_back(std::move(ws));
+      const WorkspacePool::Lease ws(*pool_);
+      run(objective, q0, *ws);
     }
     if (result.status == SolveStatus::kInvalidInput) throw py::value_error(result.message);
-  }
-
-  std::unique_ptr<Solver::Workspace> take_workspace() {
-    {
-      const std::lock_guard lock(mutex_);
-      if (!idle_.empty()) {
-        std::unique_ptr<Solver::Workspace> ws = std::move(idle_.back());
-        idle_.pop_back();
-        return ws;
-      }
-    }
-    return solver_.make_workspace(*robot_);
-  }
-  void give_back(std::unique_ptr<Solver::Workspace> ws) {
-    const std::lock_guard lock(mutex_);
-    idle_.push_back(std::move(ws));
   }
 
   static int default_threads() {
@@ -729,8 +710,7 @@ class PySolver {
   RobotPtr robot_;
   Solver solver_;
   SolverOptions options_;
-  std::mutex mutex_;
-  std::vector<std::unique_ptr<Solver::Workspace>> idle_;  // workspaces free for solve()
+  std::unique_ptr<WorkspacePool> pool_;  // the workspaces of solve() and solve_all()
 };
 
 // "  name=value    what" lines with the values aligned.
@@ -974,14 +954,18 @@ GIL); returning False stops the batch (the targets in progress and those not sta
 accept, consistency_limits: as solve() takes them; accept is called from the solving threads,
 with the GIL held.
 Every target and seed is checked before solving (ValueError naming targets[i] or seeds[i]); the
-GIL is released while solving.)")
+GIL is released while solving.
+Ctrl-C (a KeyboardInterrupt pending on the main thread, checked every 50 ms) stops the batch: each
+solve in progress ends within one iteration of its backend (KDL: one slice, at most 50), no other
+is started, and KeyboardInterrupt is raised.)")
       .def(
           "solve_trajectory", &PySolver::solve_trajectory, py::arg("times"), py::arg("poses"),
           py::arg("seed") = py::none(), py::arg("jump_rad") = TrackingOptions{}.jump_rad,
           py::arg("near_restarts") = TrackingOptions{}.near_restarts,
           py::arg("near_radius_rad") = TrackingOptions{}.near_radius_rad,
           py::arg("point_budget_ms") = py::none(), py::arg("path_budget_ms") = py::none(),
-          R"(solve_trajectory(times, poses, seed=None, jump_rad=0.5, near_restarts=20, near_radius_rad=0.3, point_budget_ms=None, path_budget_ms=None) -> Trajectory
+          py::arg("accept") = py::none(),
+          R"(solve_trajectory(times, poses, seed=None, jump_rad=0.5, near_restarts=20, near_radius_rad=0.3, point_budget_ms=None, path_budget_ms=None, accept=None) -> Trajectory
 
 Tracks a timed path: poses (an (N, 4, 4) or (N, 7) array, as solve_batch takes them) reached at
 times (N increasing values, s), N >= 2. The first pose is solved from seed (None:
@@ -991,8 +975,10 @@ robot's length) of the previous solution are tried, then the Solver's random res
 closest solution kept. A step is a jump when a revolute joint moves more than jump_rad. The
 Solver's select option does not apply. point_budget_ms bounds each point, all its attempts
 together (None: the Solver's time_budget_ms); path_budget_ms (None: none) bounds the whole path,
-and a point reached after it is spent is 'time_limit' at the last converged solution. Releases
-the GIL; bad input is ValueError.)");
+and a point reached after it is spent is 'time_limit' at the last converged solution. accept:
+None, or accept(q) -> bool, called (with the GIL) on each converged candidate of every attempt,
+as solve() calls it. Releases the GIL; bad input is ValueError. Ctrl-C stops it as it stops
+solve_batch, and raises KeyboardInterrupt.)");
 
   m.def(
       "backends",

@@ -33,7 +33,7 @@ struct RunOptions {
   // SolveStatus::kStopped, keeping the best q found so far. Each backend honours it within its
   // own unit of work (SolveMonitor::stop_requested, backend_support.hpp): the native backends and
   // Ceres within one iteration, NLopt within one objective evaluation, KDL within one slice of at
-  // most 10 iterations.
+  // most 50 iterations.
   std::stop_token stop;
 
   // time_budget_ms from a std::chrono duration.
