@@ -2,6 +2,7 @@
 # registry. Knows nothing of any optimisation library.
 add_library(screwik_core
   src/lie_group.cpp
+  src/kinematic_tree.cpp
   src/robot.cpp
   src/workspace.cpp
   src/product_of_exponentials.cpp

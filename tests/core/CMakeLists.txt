@@ -1,6 +1,6 @@
 # Core's tests, one executable per concept. The allocation test is its own executable because it
 # replaces the global allocation functions. (tests/core/solver/ is added by tests/CMakeLists.txt.)
-foreach(concept lie_group robot joint_configuration product_of_exponentials objective goal log_goal
+foreach(concept lie_group robot kinematic_tree joint_configuration product_of_exponentials objective goal log_goal
         allocation verification random_targets trajectory comparison)
   screwik_add_test(core_${concept}_test SOURCES ${concept}_test.cpp LIBS screwik::core screwik::models)
 endforeach()
