@@ -27,7 +27,7 @@ else()
   message(STATUS "SCREWIK_WITH_URDF=OFF: URDF loading is not built")
 endif()
 
-add_library(screwik_models src/model_file.cpp src/target_file.cpp src/located_json.cpp
+add_library(screwik_models src/model_file.cpp src/robot_info.cpp src/sha256.cpp src/target_file.cpp src/located_json.cpp
   src/input_file.cpp src/output_file.cpp
   ${urdf_source}
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_robots.cpp)

@@ -4,7 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "screwik/error.hpp"
 #include "screwik/input_file.hpp"
 #include "screwik/urdf.hpp"
+#include "sha256.hpp"
 
 namespace screwik {
 namespace {
@@ -72,6 +75,22 @@ class Reader {
     return x;
   }
 
+  PoseVector pose(const json& value, const std::string& where, const char* key) const {
+    if (!value.is_array() || value.size() != 7) {
+      fail(where, std::string("'") + key +
+                      "' must be an array of 7 numbers [x, y, z, qw, qx, qy, qz], got " +
+                      json_excerpt(value));
+    }
+    PoseVector p;
+    for (int i = 0; i < 7; ++i) p[i] = number(value[i], where, std::string("'") + key + "'");
+    try {
+      pose_from_vector(p, std::string("'") + key + "'");
+    } catch (const InputError& e) {
+      fail(where, e.what());
+    }
+    return p;
+  }
+
   std::string text(const json& value, const std::string& where, const char* key) const {
     if (!value.is_string()) fail(where, std::string("'") + key + "' must be a string");
     return value.get<std::string>();
@@ -80,6 +99,16 @@ class Reader {
  private:
   std::string source_;
 };
+
+void parse_limits(const Reader& reader, const json& limits, const std::string& where, bool& has,
+                  double& lower, double& upper) {
+  if (!limits.is_array() || limits.size() != 2) {
+    reader.fail(where, "'limits' must be [lower, upper], got " + json_excerpt(limits));
+  }
+  has = true;
+  lower = reader.number(limits[0], where, "lower limit");
+  upper = reader.number(limits[1], where, "upper limit");
+}
 
 Joint parse_joint(const Reader& reader, const json& j, std::size_t index) {
   std::string where = "joint " + std::to_string(index + 1);
@@ -115,14 +144,100 @@ Joint parse_joint(const Reader& reader, const json& j, std::size_t index) {
     reader.fail(where, "unknown joint type '" + type + "' (allowed: revolute, prismatic)");
   }
   if (j.contains("limits")) {
-    const json& limits = j["limits"];
-    if (!limits.is_array() || limits.size() != 2) {
-      reader.fail(where, "'limits' must be [lower, upper], got " + json_excerpt(limits));
-    }
-    joint.with_limits(reader.number(limits[0], where, "lower limit"),
-                      reader.number(limits[1], where, "upper limit"));
+    parse_limits(reader, j["limits"], where, joint.has_limits, joint.lower, joint.upper);
   }
   return joint;
+}
+
+// "links": [{"name": root}, {"name", "parent_joint": {"name", "type", "parent", "axis",
+// "limits", "rest"}, "offset": [x, y, z, qw, qx, qy, qz]}, …], parents before children.
+KinematicTree parse_tree(const Reader& reader, const json& links) {
+  if (!links.is_array() || links.empty()) reader.fail("links", "must be a non-empty array");
+  KinematicTree tree;
+  std::map<std::string, int> index;
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    const json& link = links[l];
+    std::string where = "links[" + std::to_string(l) + "]";
+    if (!link.is_object()) reader.fail(where, "must be an object");
+    const std::string name = reader.text(reader.field(link, where, "name"), where, "name");
+    where += " ('" + name + "')";
+    if (l == 0) {
+      reader.allow_only(link, where, {"name"});
+      tree.links.push_back({name, -1});
+      index[name] = 0;
+      continue;
+    }
+    reader.allow_only(link, where, {"name", "parent_joint", "offset"});
+    const json& j = reader.field(link, where, "parent_joint");
+    if (!j.is_object()) reader.fail(where, "'parent_joint' must be an object");
+    const std::string jwhere = where + ": parent_joint";
+    reader.allow_only(j, jwhere, {"name", "type", "parent", "axis", "limits", "rest"});
+    TreeJoint joint;
+    joint.name = reader.text(reader.field(j, jwhere, "name"), jwhere, "name");
+    const std::string type = reader.text(reader.field(j, jwhere, "type"), jwhere, "type");
+    bool known = false;
+    for (TreeJointType t :
+         {TreeJointType::kRevolute, TreeJointType::kPrismatic, TreeJointType::kFixed,
+          TreeJointType::kFloating, TreeJointType::kPlanar}) {
+      if (type == to_string(t)) {
+        joint.type = t;
+        known = true;
+      }
+    }
+    if (!known) {
+      reader.fail(jwhere, "unknown joint type '" + type +
+                              "' (allowed: revolute, prismatic, fixed, floating, planar)");
+    }
+    const std::string parent = reader.text(reader.field(j, jwhere, "parent"), jwhere, "parent");
+    const auto found = index.find(parent);
+    if (found == index.end()) {
+      reader.fail(jwhere, "parent link '" + parent + "' is not among the links before it");
+    }
+    joint.parent_link = found->second;
+    joint.child_link = static_cast<int>(l);
+    if (j.contains("axis")) joint.axis = reader.vector3(j["axis"], jwhere, "axis");
+    if (j.contains("limits")) {
+      parse_limits(reader, j["limits"], jwhere, joint.has_limits, joint.lower, joint.upper);
+    }
+    if (j.contains("rest")) joint.rest = reader.number(j["rest"], jwhere, "'rest'");
+    if (link.contains("offset")) joint.origin = reader.pose(link["offset"], where, "offset");
+    index[name] = static_cast<int>(l);
+    tree.links.push_back({name, static_cast<int>(tree.joints.size())});
+    tree.joints.push_back(joint);
+  }
+  return tree;
+}
+
+constexpr const char* kTreeKeys = "'links', 'base_link' and 'tip_link'";
+
+// The chain's "joints" and "home", when a model with "links" gives them, must be its tree's.
+void check_chain_matches(const Reader& reader, const Robot& robot, const std::vector<Joint>& joints,
+                         const std::optional<Eigen::Matrix4d>& home) {
+  const double tolerance = 1e-9 * robot.length_scale();
+  if (!joints.empty()) {
+    if (joints.size() != robot.chain_joints().size()) {
+      reader.fail("joints", "the chain of 'links' from '" +
+                                robot.link_names()[static_cast<std::size_t>(robot.base_link())] +
+                                "' has " + std::to_string(robot.dof()) + " joints, 'joints' " +
+                                std::to_string(joints.size()));
+    }
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      const Joint& a = joints[i];
+      const Joint& b = robot.chain_joints()[i];
+      if (a.name != b.name || a.type != b.type || (a.omega - b.omega).norm() > 1e-9 ||
+          (a.v - b.v).norm() > tolerance || a.has_limits != b.has_limits ||
+          (a.has_limits && (a.lower != b.lower || a.upper != b.upper))) {
+        reader.fail("joint " + std::to_string(i + 1) + " ('" + a.name + "')",
+                    "differs from the chain's joint '" + b.name + "' that 'links' gives (without " +
+                        kTreeKeys + ", 'joints' alone gives the chain)");
+      }
+    }
+  }
+  if (home && (*home - robot.chain_home()).norm() > tolerance) {
+    reader.fail("home",
+                std::string("differs from the tip link's pose that 'links' gives (without ") +
+                    kTreeKeys + ", 'home' alone gives it)");
+  }
 }
 
 }  // namespace
@@ -133,32 +248,55 @@ Robot robot_from_json_text(std::string_view text, const std::string& source) {
   if (!parsed.error.empty()) reader.fail(parsed.item, parsed.error);
   const json& doc = parsed.document;
   if (!doc.is_object()) reader.fail("", "a model is a JSON object");
-  reader.allow_only(doc, "", {"name", "description", "length_unit", "joints", "home"});
+  reader.allow_only(doc, "",
+                    {"name", "description", "length_unit", "joints", "home", "links", "base_link",
+                     "tip_link", "tool", "base"});
   const std::string name = doc.contains("name") ? reader.text(doc["name"], "", "name") : source;
   const std::string unit =
       doc.contains("length_unit") ? reader.text(doc["length_unit"], "", "length_unit") : "";
   if (doc.contains("description")) reader.text(doc["description"], "", "description");
-  const json& joints_json = reader.field(doc, "", "joints");
-  if (!joints_json.is_array()) reader.fail("", "'joints' must be an array");
+  const bool tree = doc.contains("links");
   std::vector<Joint> joints;
-  for (std::size_t i = 0; i < joints_json.size(); ++i) {
-    joints.push_back(parse_joint(reader, joints_json[i], i));
-  }
-  const json& home_json = reader.field(doc, "", "home");
-  if (!home_json.is_array() || home_json.size() != 4) {
-    reader.fail("home", "must be a 4x4 matrix as 4 rows of 4 numbers");
-  }
-  Eigen::Matrix4d home;
-  for (int r = 0; r < 4; ++r) {
-    if (!home_json[r].is_array() || home_json[r].size() != 4) {
-      reader.fail("home", "row " + std::to_string(r + 1) + " must have 4 numbers");
+  if (!tree || doc.contains("joints")) {
+    const json& joints_json = reader.field(doc, "", "joints");
+    if (!joints_json.is_array()) reader.fail("", "'joints' must be an array");
+    for (std::size_t i = 0; i < joints_json.size(); ++i) {
+      joints.push_back(parse_joint(reader, joints_json[i], i));
     }
-    for (int c = 0; c < 4; ++c) home(r, c) = reader.number(home_json[r][c], "home", "entry");
   }
-  if (joints.empty()) reader.fail("", "'joints' is empty: a robot has at least one joint");
+  std::optional<Eigen::Matrix4d> home;
+  if (!tree || doc.contains("home")) {
+    const json& home_json = reader.field(doc, "", "home");
+    if (!home_json.is_array() || home_json.size() != 4) {
+      reader.fail("home", "must be a 4x4 matrix as 4 rows of 4 numbers");
+    }
+    home.emplace();
+    for (int r = 0; r < 4; ++r) {
+      if (!home_json[r].is_array() || home_json[r].size() != 4) {
+        reader.fail("home", "row " + std::to_string(r + 1) + " must have 4 numbers");
+      }
+      for (int c = 0; c < 4; ++c) (*home)(r, c) = reader.number(home_json[r][c], "home", "entry");
+    }
+  }
+  if (!tree && joints.empty()) {
+    reader.fail("", "'joints' is empty: a robot has at least one joint");
+  }
+  if (!tree && (doc.contains("base_link") || doc.contains("tip_link"))) {
+    reader.fail("", "'base_link' and 'tip_link' name links of 'links', which is missing");
+  }
+  const auto link_name = [&](const char* key) {
+    return doc.contains(key) ? reader.text(doc[key], "", key) : std::string();
+  };
   try {
-    return Robot(name, std::move(joints), home, unit);
+    Robot robot = tree ? Robot(name, parse_tree(reader, doc["links"]), link_name("base_link"),
+                               link_name("tip_link"), unit)
+                       : Robot(name, std::move(joints), *home, unit);
+    if (tree) check_chain_matches(reader, robot, joints, home);
+    if (doc.contains("tool")) robot = robot.with_tool(reader.pose(doc["tool"], "", "tool"));
+    if (doc.contains("base")) robot = robot.with_base(reader.pose(doc["base"], "", "base"));
+    return robot;
   } catch (const ModelError& e) {
+    if (std::string_view(e.what()).starts_with(source + ": ")) throw;
     throw ModelError(source + ": " + e.what());
   }
 }
@@ -167,12 +305,47 @@ Robot load_robot_file(const std::string& path) {
   return robot_from_json_text(read_input_file<ModelError>(path, "model file"), path);
 }
 
+namespace {
+
+json pose_json(const PoseVector& p) {
+  json out = json::array();
+  for (int i = 0; i < 7; ++i) out.push_back(p[i]);
+  return out;
+}
+
+json links_json(const Robot& robot) {
+  const KinematicTree& tree = robot.tree();
+  json links = json::array();
+  links.push_back({{"name", tree.links.front().name}});
+  for (std::size_t l = 1; l < tree.links.size(); ++l) {
+    const int index = tree.links[l].parent_joint;
+    const TreeJoint& j = tree.joints[static_cast<std::size_t>(index)];
+    json joint;
+    joint["name"] = j.name;
+    joint["type"] = to_string(j.type);
+    joint["parent"] = tree.links[static_cast<std::size_t>(j.parent_link)].name;
+    if (j.is_movable()) joint["axis"] = {j.axis.x(), j.axis.y(), j.axis.z()};
+    if (j.has_limits) joint["limits"] = {j.lower, j.upper};
+    if (j.is_movable() && robot.chain_index_of(index) < 0) joint["rest"] = robot.rest_value(index);
+    links.push_back(
+        {{"name", tree.links[l].name}, {"parent_joint", joint}, {"offset", pose_json(j.origin)}});
+  }
+  return links;
+}
+
+}  // namespace
+
 std::string robot_to_json_text(const Robot& robot) {
   json doc;
   doc["name"] = robot.name();
   doc["length_unit"] = robot.length_unit();
+  if (robot.has_tree()) {
+    doc["base_link"] = robot.link_names()[static_cast<std::size_t>(robot.base_link())];
+    doc["tip_link"] = robot.link_names()[static_cast<std::size_t>(robot.tip_link())];
+    doc["links"] = links_json(robot);
+  }
   doc["joints"] = json::array();
-  for (const Joint& j : robot.joints()) {
+  for (const Joint& j : robot.chain_joints()) {
     json jj;
     jj["name"] = j.name;
     jj["type"] = to_string(j.type);
@@ -181,12 +354,14 @@ std::string robot_to_json_text(const Robot& robot) {
     if (j.has_limits) jj["limits"] = {j.lower, j.upper};
     doc["joints"].push_back(jj);
   }
-  for (int r = 0; r < 4; ++r) {
-    doc["home"].push_back(
-        {robot.home()(r, 0), robot.home()(r, 1), robot.home()(r, 2), robot.home()(r, 3)});
-  }
+  const Eigen::Matrix4d& M = robot.chain_home();
+  for (int r = 0; r < 4; ++r) doc["home"].push_back({M(r, 0), M(r, 1), M(r, 2), M(r, 3)});
+  doc["tool"] = pose_json(robot.tool());
+  doc["base"] = pose_json(robot.base());
   return doc.dump(2);
 }
+
+std::string model_sha256(const Robot& robot) { return sha256_hex(robot_to_json_text(robot)); }
 
 std::vector<std::string> builtin_robot_names() {
   std::vector<std::string> names;

@@ -200,60 +200,22 @@ class UrdfChain {
   }
 
   Robot to_robot(const std::string& base_link, const std::string& tip_link) const {
-    const std::string base = base_link.empty() ? model_->getRoot()->name : base_link;
-    const urdf::LinkConstSharedPtr base_ptr = link(base, "base");
-    const std::string tip = tip_link.empty() ? unique_leaf_below(base_ptr) : tip_link;
-    const urdf::LinkConstSharedPtr tip_ptr = link(tip, "tip");
-    if (base == tip) fail("base and tip are the same link '" + base + "'");
-
-    std::vector<urdf::JointConstSharedPtr> path;  // from the tip up, reversed below
-    for (urdf::LinkConstSharedPtr l = tip_ptr; l->name != base; l = l->getParent()) {
-      if (!l->parent_joint) {
-        fail("tip link '" + tip + "' is not below base link '" + base + "': going up from '" + tip +
-             "' reaches the root link '" + l->name + "' without passing '" + base + "'");
-      }
-      path.push_back(l->parent_joint);
-    }
-    std::reverse(path.begin(), path.end());
-
-    // T is the frame of the current link in the base link's frame at the zero configuration.
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    std::vector<Joint> joints;
-    for (const urdf::JointConstSharedPtr& j : path) {
-      T = T * origin_of(*j);
-      if (j->type == urdf::Joint::FIXED) continue;
-      if (j->mimic) {
-        fail("joint '" + j->name + "' mimics joint '" + j->mimic->joint_name +
-             "': mimic joints are not supported on the chain from '" + base + "' to '" + tip + "'");
-      }
-      switch (j->type) {
-        case urdf::Joint::REVOLUTE:
-        case urdf::Joint::CONTINUOUS:
-          // ω = R·axis through the joint frame's origin p: v = −ω × p (eq. 4).
-          joints.push_back(
-              Joint::revolute_through(j->name, T.linear() * unit_axis_of(*j), T.translation()));
-          break;
-        case urdf::Joint::PRISMATIC:
-          joints.push_back(Joint::prismatic(j->name, T.linear() * unit_axis_of(*j)));
-          break;
-        default:
-          fail("joint '" + j->name + "' is " + type_name(*j) + ": only revolute, continuous, " +
-               "prismatic and fixed joints can be on the chain from '" + base + "' to '" + tip +
-               "'");
-      }
-      // urdfdom requires <limit> for revolute and prismatic joints; "continuous" joints turn
-      // freely even when they state effort and velocity limits.
-      if (j->type != urdf::Joint::CONTINUOUS && j->limits) {
-        joints.back().with_limits(j->limits->lower, j->limits->upper);
-      }
-    }
-    if (joints.empty()) {
-      fail("the chain from '" + base + "' to '" + tip + "' has no movable joint");
-    }
     const std::string name = model_->getName().empty() ? source_ : model_->getName();
     try {
-      return Robot(name, std::move(joints), T.matrix(), "m");
+      Robot robot(name, tree(), base_link, tip_link, "m");
+      for (int i = 0; i < robot.dof(); ++i) {
+        const urdf::JointConstSharedPtr j = model_->getJoint(robot.joint(i).name);
+        if (j->mimic) {
+          const std::vector<std::string>& links = robot.link_names();
+          fail("joint '" + j->name + "' mimics joint '" + j->mimic->joint_name +
+               "': mimic joints are not supported on the chain from '" +
+               links[static_cast<std::size_t>(robot.base_link())] + "' to '" +
+               links[static_cast<std::size_t>(robot.tip_link())] + "'");
+        }
+      }
+      return robot;
     } catch (const ModelError& e) {
+      if (std::string_view(e.what()).starts_with(source_ + ": ")) throw;
       fail(e.what());
     }
   }
@@ -328,33 +290,62 @@ class UrdfChain {
            "'): a URDF's links must form a tree";
   }
 
-  urdf::LinkConstSharedPtr link(const std::string& name, const char* role) const {
-    urdf::LinkConstSharedPtr l = model_->getLink(name);
-    if (l) return l;
-    std::vector<urdf::LinkSharedPtr> links;
-    model_->getLinks(links);
-    std::string names;
-    for (const urdf::LinkSharedPtr& candidate : links) {
-      names += (names.empty() ? "" : ", ") + candidate->name;
+ public:
+  // Every link, parents before children (depth first from the root), and every joint.
+  KinematicTree tree() const {
+    KinematicTree tree;
+    std::vector<std::pair<urdf::LinkConstSharedPtr, int>> pending{{model_->getRoot(), -1}};
+    while (!pending.empty()) {
+      const auto [l, parent_joint] = pending.back();
+      pending.pop_back();
+      const int index = static_cast<int>(tree.links.size());
+      tree.links.push_back({l->name, parent_joint});
+      if (parent_joint >= 0) tree.joints[static_cast<std::size_t>(parent_joint)].child_link = index;
+      for (auto j = l->child_joints.rbegin(); j != l->child_joints.rend(); ++j) {
+        tree.joints.push_back(tree_joint(**j, index));
+        pending.emplace_back(model_->getLink((*j)->child_link_name),
+                             static_cast<int>(tree.joints.size()) - 1);
+      }
     }
-    fail(std::string("no link named '") + name + "' (the " + role + " link); links: " + names);
+    return tree;
   }
 
-  std::string unique_leaf_below(const urdf::LinkConstSharedPtr& base) const {
-    std::vector<std::string> leaves;
-    std::vector<urdf::LinkConstSharedPtr> pending{base};
-    while (!pending.empty()) {
-      const urdf::LinkConstSharedPtr l = pending.back();
-      pending.pop_back();
-      if (l->child_links.empty()) leaves.push_back(l->name);
-      pending.insert(pending.end(), l->child_links.begin(), l->child_links.end());
+ private:
+  TreeJoint tree_joint(const urdf::Joint& j, int parent_link) const {
+    TreeJoint joint;
+    joint.name = j.name;
+    joint.parent_link = parent_link;
+    const Eigen::Isometry3d origin = origin_of(j);
+    const urdf::Pose& pose = j.parent_to_joint_origin_transform;
+    double x, y, z, w;
+    pose.rotation.getQuaternion(x, y, z, w);
+    joint.origin << origin.translation(), w, x, y, z;
+    switch (j.type) {
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS:
+        joint.type = TreeJointType::kRevolute;
+        break;
+      case urdf::Joint::PRISMATIC:
+        joint.type = TreeJointType::kPrismatic;
+        break;
+      case urdf::Joint::FLOATING:
+        joint.type = TreeJointType::kFloating;
+        break;
+      case urdf::Joint::PLANAR:
+        joint.type = TreeJointType::kPlanar;
+        break;
+      default:
+        joint.type = TreeJointType::kFixed;
     }
-    if (leaves.size() == 1) return leaves.front();
-    std::sort(leaves.begin(), leaves.end());
-    std::string names;
-    for (const std::string& leaf : leaves) names += (names.empty() ? "" : ", ") + leaf;
-    fail("no tip link given and link '" + base->name + "' has " + std::to_string(leaves.size()) +
-         " leaf links below it (" + names + "): name the tip link");
+    if (joint.is_movable()) joint.axis = unit_axis_of(j);
+    // urdfdom requires <limit> for revolute and prismatic joints; "continuous" joints turn
+    // freely even when they state effort and velocity limits.
+    if (joint.is_movable() && j.type != urdf::Joint::CONTINUOUS && j.limits) {
+      joint.has_limits = true;
+      joint.lower = j.limits->lower;
+      joint.upper = j.limits->upper;
+    }
+    return joint;
   }
 
   Eigen::Isometry3d origin_of(const urdf::Joint& j) const {
@@ -381,17 +372,6 @@ class UrdfChain {
     return axis.normalized();
   }
 
-  static std::string type_name(const urdf::Joint& j) {
-    switch (j.type) {
-      case urdf::Joint::FLOATING:
-        return "a floating joint";
-      case urdf::Joint::PLANAR:
-        return "a planar joint";
-      default:
-        return "of an unknown type";
-    }
-  }
-
   std::string source_;
   urdf::ModelInterfaceSharedPtr model_;
 };
@@ -407,6 +387,10 @@ Robot load_urdf(const std::string& path, const std::string& base_link,
                 const std::string& tip_link) {
   return robot_from_urdf_text(read_input_file<ModelError>(path, "URDF file"), base_link, tip_link,
                               path);
+}
+
+KinematicTree load_urdf_tree(const std::string& path) {
+  return UrdfChain(read_input_file<ModelError>(path, "URDF file"), path).tree();
 }
 
 bool urdf_support_built() { return true; }

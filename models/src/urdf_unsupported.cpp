@@ -21,6 +21,8 @@ Robot robot_from_urdf_text(std::string_view, const std::string&, const std::stri
 
 Robot load_urdf(const std::string& path, const std::string&, const std::string&) { fail(path); }
 
+KinematicTree load_urdf_tree(const std::string& path) { fail(path); }
+
 bool urdf_support_built() { return false; }
 
 }  // namespace screwik

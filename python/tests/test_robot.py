@@ -195,6 +195,8 @@ def test_jacobian_measures_do_not_depend_on_the_length_unit(rng):
         pytest.skip("built without URDF support")
     metres = screwik.load_robot(str(URDFS / "ur5.urdf"))
     model = json.loads(metres.model_json())
+    for key in ("links", "base_link", "tip_link"):  # the chain by its screws alone
+        del model[key]
     for joint in model["joints"]:
         joint["v"] = [1000.0 * v for v in joint["v"]]
     model["home"] = [[*row[:3], 1000.0 * row[3]] for row in model["home"][:3]] + [model["home"][3]]

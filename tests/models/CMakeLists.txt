@@ -8,6 +8,7 @@ screwik_add_test(target_file_test SOURCES target_file_test.cpp LIBS screwik::mod
 if(SCREWIK_URDF_BUILT)
   screwik_add_test(urdf_test SOURCES urdf_test.cpp LIBS screwik::models GTest::gmock)
   target_compile_definitions(urdf_test PRIVATE SCREWIK_URDF_DIR="${models_dir}/urdf")
+  screwik_add_test(model_tree_test SOURCES model_tree_test.cpp LIBS screwik::models GTest::gmock)
 else()
   message(STATUS "URDF loading not built: tests/models/urdf_test skipped")
 endif()

@@ -9,6 +9,20 @@
 // `limits` is optional (a revolute joint without limits is continuous); a revolute joint may give
 // "q" (a point on its axis) instead of "v". Unknown keys, missing fields and invalid values are
 // errors (ModelError) that name the source, the joint and the field.
+//
+// Optional: "tool" and "base", the offsets of Robot::with_tool and with_base, each
+// [x, y, z, qw, qx, qy, qz] in the model's unit (w first); "home" stays the tip's M without them.
+// A model with a tree (a URDF's) also gives the whole tree and the chain's ends:
+//   "base_link": "base_link", "tip_link": "tool0",
+//   "links": [{"name": "base_link"},
+//             {"name": "shoulder_link", "offset": [0, 0, 0.089, 1, 0, 0, 0],
+//              "parent_joint": {"name": "shoulder_pan_joint", "type": "revolute",
+//                               "parent": "base_link", "axis": [0, 0, 1],
+//                               "limits": [-6.28, 6.28]}}, …]
+// Links come parents first; "offset" is the link's frame in its parent's at joint value 0 (the
+// URDF joint origin); joint types are revolute, prismatic, fixed, floating and planar; "rest" is
+// the value of a joint on no chain (default 0 clamped into the limits). "joints" and "home" are
+// then the chain of the tree, and when given must agree with it.
 #pragma once
 
 #include <string>
@@ -24,6 +38,9 @@ Robot robot_from_json_text(std::string_view text, const std::string& source = "m
 Robot load_robot_file(const std::string& path);
 // The robot as JSON text in the format above (round-trips through robot_from_json_text).
 std::string robot_to_json_text(const Robot& robot);
+// The SHA-256 of robot_to_json_text(robot), 64 hex digits: names the robot in files made for it
+// (the reachability map's settings.model_sha256).
+std::string model_sha256(const Robot& robot);
 
 // "3r", "scara", "3p", "ur5", "stanford", "wam7r": the paper's robots, lengths in mm, revolute
 // joints continuous, prismatic joints within ±200 mm.

@@ -6,7 +6,9 @@
 // orientation and position of its joint frame in the base link's frame; a prismatic joint gets
 // v = R·axis; the home pose M is the tip link's frame. Joint names, revolute and prismatic limits
 // are kept ("continuous" joints have none), lengths are in metres (length_unit "m"), the robot is
-// named as in <robot name="…">. Links off the path are ignored.
+// named as in <robot name="…">. The robot keeps the whole tree (Robot::tree()): links off the path
+// move with the chain link they hang from, joints off it are held at their rest values (0 clamped
+// into the limits), floating and planar ones at identity, mimic ones at their own rest value.
 //
 // An empty `base_link` means the root link; an empty `tip_link` means the one leaf link below the
 // base (an error, listing the leaves, when there are several). Errors (ModelError) name the source
@@ -27,6 +29,9 @@ Robot robot_from_urdf_text(std::string_view xml, const std::string& base_link,
 
 Robot load_urdf(const std::string& path, const std::string& base_link = "",
                 const std::string& tip_link = "");
+
+// The whole tree of a URDF file, without choosing a chain (for listing its links).
+KinematicTree load_urdf_tree(const std::string& path);
 
 // False when screwik was built without urdfdom (SCREWIK_WITH_URDF=OFF or urdfdom not found); the
 // functions above then throw ModelError saying so.
