@@ -3,6 +3,7 @@ add_executable(screwik
   fk_command.cpp
   solve_command.cpp
   backends_command.cpp
+  info_command.cpp
   compare_command.cpp
   robot_option.cpp
   number_list.cpp

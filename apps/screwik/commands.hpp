@@ -20,5 +20,6 @@ void add_backends_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_trajectory_command(CLI::App& app, int& exit_code);
 void add_paper_command(CLI::App& app, int& exit_code);
+void add_info_command(CLI::App& app, int& exit_code);
 
 }  // namespace screwik::cli

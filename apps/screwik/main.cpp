@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   screwik::cli::add_compare_command(app, exit_code);
   screwik::cli::add_trajectory_command(app, exit_code);
   screwik::cli::add_paper_command(app, exit_code);
+  screwik::cli::add_info_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,7 +6,7 @@ endif()
 screwik_add_test(screwik_command_test
   SOURCES screwik_process.cpp fk_command_test.cpp backends_command_test.cpp
           solve_command_test.cpp compare_command_test.cpp bad_input_test.cpp
-          selection_command_test.cpp goal_command_test.cpp
+          selection_command_test.cpp goal_command_test.cpp info_command_test.cpp
   LIBS screwik::backends nlohmann_json::nlohmann_json)
 target_compile_definitions(screwik_command_test PRIVATE SCREWIK_EXECUTABLE="$<TARGET_FILE:screwik>")
 add_dependencies(screwik_command_test screwik)
