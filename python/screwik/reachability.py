@@ -1,7 +1,12 @@
 """A reachability (capability) map of a robot, computed on Dask (Zacharias et al. 2007).
 
     python3 -m screwik.reachability --robot R --voxels K --orientations M --out map.npz
+        [--base LINK] [--tip LINK] [--tool "x y z qw qx qy qz"] [--base-pose "x y z qw qx qy qz"]
         [--workers W | --scheduler tcp://host:port] [--plot map.png]
+
+--base and --tip choose a URDF's chain (`screwik info --robot R` lists its links and leaves);
+--tool and --base-pose are the offsets of Robot.with_tool and Robot.with_base, in the model's
+length unit, and the map is then of the tool, in the world frame.
 
 The robot's workspace box (a cube, see workspace_box) is divided into K**3 voxels. At each voxel
 centre, M tool orientations (orientation_set: a deterministic, near-uniform set on SO(3)) are
@@ -294,7 +299,7 @@ def build_map(robot, voxels, orientations, out, workers=0, scheduler=None, chain
     settings = {
         "robot": robot.name,
         "length_unit": robot.length_unit,
-        "model_sha256": hashlib.sha256(model_text.encode()).hexdigest(),
+        "model_sha256": robot.model_sha256(),
         "chain": solver.name,
         "options": options,
         "seed": "nominal_configuration",
@@ -391,6 +396,27 @@ def plot_map(result, path, slices=3):
     plt.close(figure)
 
 
+def pose_argument(text, option):
+    """The 7 numbers "x y z qw qx qy qz" of --tool or --base-pose, or ValueError naming it."""
+    try:
+        values = [float(v) for v in text.replace(",", " ").split()]
+    except ValueError:
+        raise ValueError(f"{option} takes 7 numbers \"x y z qw qx qy qz\", got {text!r}") from None
+    if len(values) != 7:
+        raise ValueError(f"{option} takes 7 numbers \"x y z qw qx qy qz\", got {len(values)}")
+    return values
+
+
+def load_robot(args):
+    """The robot of --robot, --base and --tip, with the offsets of --tool and --base-pose."""
+    robot = screwik.load_robot(args.robot, base=args.base, tip=args.tip)
+    if args.tool:
+        robot = robot.with_tool(pose_argument(args.tool, "--tool"))
+    if args.base_pose:
+        robot = robot.with_base(pose_argument(args.base_pose, "--base-pose"))
+    return robot
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(
         prog="python3 -m screwik.reachability",
@@ -398,6 +424,12 @@ def main(argv=None):
                     "the fraction of M orientations solved and the best manipulability.")
     parser.add_argument("--robot", required=True,
                         help="built-in robot name, JSON model file or URDF file")
+    parser.add_argument("--base", help="URDF: the link the chain starts from (default: the root)")
+    parser.add_argument("--tip", help="URDF: the link the chain ends at (default: the one leaf "
+                                      "below the base; `screwik info` lists the leaves)")
+    parser.add_argument("--tool", help='the tool offset from the tip link, "x y z qw qx qy qz"')
+    parser.add_argument("--base-pose", help='the base link\'s pose in the world frame, '
+                                           '"x y z qw qx qy qz"')
     parser.add_argument("--voxels", type=int, required=True, help="K: voxels per axis (K**3)")
     parser.add_argument("--orientations", type=int, required=True,
                         help="M: tool orientations per voxel")
@@ -418,7 +450,7 @@ def main(argv=None):
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
     try:
-        robot = screwik.load_robot(args.robot)
+        robot = load_robot(args)
         start = time.monotonic()
         cpu = time.process_time()
         result = build_map(robot, args.voxels, args.orientations, args.out, workers=args.workers,

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import screwik
-from conftest import TIME_SCALE
+from conftest import REPOSITORY, TIME_SCALE
 from screwik import reachability
 
 VOXELS = 5
@@ -235,3 +235,24 @@ def test_the_plot_is_written(serial_map, tmp_path):
     path = tmp_path / "map.png"
     reachability.plot_map(serial_map, path)
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_tip_tool_and_base_pose_choose_the_robot_mapped(tmp_path):
+    if not screwik.urdf_support():
+        pytest.skip("built without URDF support")
+    urdf = str(REPOSITORY / "tests" / "data" / "robots" / "z1.urdf")
+    tool = "0 0 0.1 1 0 0 0"
+    base = "1 0 0 0 0 0 1"
+    out = tmp_path / "z1.npz"
+    assert reachability.main(["--robot", urdf, "--tip", "link06", "--tool", tool, "--base-pose",
+                              base, "--voxels", "1", "--orientations", "1", "--out", str(out),
+                              "--workers", "0", "--quiet"]) == 0
+    robot = (screwik.load_robot(urdf, tip="link06").with_tool([0, 0, 0.1, 1, 0, 0, 0])
+             .with_base([1, 0, 0, 0, 0, 0, 1]))
+    with np.load(out) as result:
+        settings = json.loads(str(result["settings"]))
+        assert result["best_q"].shape == (1, 6)
+    assert settings["model_sha256"] == robot.model_sha256()
+    run = run_command("--robot", urdf, "--tip", "link06", "--tool", "0 0 0.1", "--voxels", "1",
+                      "--orientations", "1", "--out", str(out), "--workers", "0")
+    assert run.returncode == 2 and "--tool takes 7 numbers" in run.stderr
