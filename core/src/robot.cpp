@@ -308,11 +308,14 @@ void Robot::check_tree() const {
                        " is not a unit vector (|axis| must be 1 within 1e-9)");
     }
     if (std::isnan(j.lower) || std::isnan(j.upper) ||
-        (j.has_limits &&
-         (!std::isfinite(j.lower) || !std::isfinite(j.upper) || j.lower > j.upper))) {
+        (j.has_limits && (!std::isfinite(j.lower) || !std::isfinite(j.upper)))) {
       std::ostringstream out;
-      out << where << "limits [" << j.lower << ", " << j.upper
-          << "] must be finite with lower <= upper";
+      out << where << "limits [" << j.lower << ", " << j.upper << "] must be finite";
+      throw ModelError(out.str());
+    }
+    if (j.has_limits && j.lower > j.upper) {
+      std::ostringstream out;
+      out << where << "limits: lower " << j.lower << " > upper " << j.upper;
       throw ModelError(out.str());
     }
     if (j.rest) {
