@@ -102,6 +102,18 @@ TEST(KinematicTreeTest, EveryLinkMatchesAnIndependentForwardKinematics) {
   const Robot robot("arm", arm_tree(), "", "hand", "m");
   ASSERT_EQ(robot.dof(), 2);
   EXPECT_EQ(robot.link_names().size(), 7u);
+  for (int i = 0; i < robot.dof(); ++i) {
+    EXPECT_EQ(robot.tree().joints[static_cast<std::size_t>(robot.tree_joint_of(i))].name,
+              robot.joint(i).name);
+    EXPECT_EQ(robot.chain_index_of(robot.tree_joint_of(i)), i);
+  }
+  EXPECT_EQ(robot.chain_index_of(4), -1);  // slide
+  const auto home = independent_poses(arm_tree(), {{"slide", 0.1}});
+  for (int l = 0; l < robot.link_count(); ++l) {
+    EXPECT_LT((robot.joint_origin(l) - home[static_cast<std::size_t>(l)].translation()).norm(),
+              1e-12)
+        << robot.link_names()[static_cast<std::size_t>(l)];
+  }
   Workspace ws(robot);
   for (const Eigen::Vector2d q :
        {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.7, -1.2), Eigen::Vector2d(-2.5, 0.4)}) {
