@@ -39,7 +39,7 @@ PoseVector parse_pose_vector(const std::string& text, const std::string& option)
 
 Robot RobotOption::load() const {
   Robot loaded = load_robot(robot, base, tip);
-  if (tip.empty() && loaded.has_tree()) {
+  if (loaded.has_tree() && loaded.tip_is_the_one_leaf()) {
     const std::vector<std::string>& links = loaded.link_names();
     std::string joints;
     for (const Joint& j : loaded.joints()) joints += (joints.empty() ? "" : ", ") + j.name;

@@ -41,7 +41,10 @@ void SolverFlags::add_to(CLI::App& command, const std::string& random_seed_help)
                   "bound on the rotation angle between R and R_e in radians, instead of --tol-rot "
                   "(Err_R = 2 sqrt(2) sin(angle/2), about sqrt(2) x the angle)")
       ->check(
-          rule<double>([](SolverOptions& o, double v) { o.tol_rot = rotation_error_of_angle(v); }))
+          // A non-finite angle is judged as itself: rotation_error_of_angle would clamp it.
+          rule<double>([](SolverOptions& o, double v) {
+            o.tol_rot = std::isfinite(v) ? rotation_error_of_angle(v) : v;
+          }))
       ->excludes(rot);
   command.add_option("--tol-pos", tol_pos, "bound on Err_P = ||P - P_e|| (eq. 77), model units")
       ->check(rule<double>([](SolverOptions& o, double v) { o.tol_pos = v; }));

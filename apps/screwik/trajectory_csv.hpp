@@ -11,7 +11,7 @@ namespace screwik::cli {
 
 // Header: t,x,y,z,qw,qx,qy,qz (target), x_fk,y_fk,z_fk (achieved), q1..qn, dq1..dqn, ddq1..ddqn,
 // err_rot,err_pos,status,iterations,solve_us,jump (0 or 1),err_angle (rad),branch_change (0 or 1),
-// phase (warm_start, near_restart or random_restart: what found q).
+// phase (warm_start, near_restart, random_restart or not_solved: what found q).
 void write_trajectory_csv(const Robot& robot, const Trajectory& trajectory, std::ostream& out);
 
 }  // namespace screwik::cli

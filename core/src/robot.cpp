@@ -367,8 +367,10 @@ void Robot::select_chain(const std::string& base_link, const std::string& tip_li
                        "): name the tip link (`screwik info` lists the tree)");
     }
     tip_link_ = find(leaves.front(), "tip");
+    tip_is_the_one_leaf_ = true;
   } else {
     tip_link_ = find(tip_link, "tip");
+    tip_is_the_one_leaf_ = false;
   }
   const std::string& tip = link_names_[static_cast<std::size_t>(tip_link_)];
   if (base_link_ == tip_link_) throw ModelError("base and tip are the same link '" + base + "'");

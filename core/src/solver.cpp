@@ -144,7 +144,7 @@ void Solver::solve_all(const Objective& objective, const Eigen::Ref<const Eigen:
 
 std::optional<double> solve_budget_ms(const SolverOptions& options, bool search) {
   if (options.time_budget_ms) return options.time_budget_ms;
-  if (search || options.posture.kind != PostureKind::kNone) return kDefaultSearchBudgetMs;
+  if (search) return kDefaultSearchBudgetMs;
   return std::nullopt;
 }
 
@@ -189,14 +189,21 @@ void Solver::solve_until(const Objective& objective, const Eigen::Ref<const Eige
     return;
   }
   const bool searching = search_all || hooks.cost || options.select != Selection::kFirst;
-  const Deadline until =
-      Deadline::earlier(deadline, Deadline::after(start, solve_budget_ms(options, searching)));
+  const std::optional<double> budget = solve_budget_ms(options, searching);
+  const Deadline until = Deadline::earlier(deadline, Deadline::after(start, budget));
   // The one objective of every run of this solve: the caller's, or a copy with the λ override.
   std::optional<Objective> with_lambda;
   if (options.lambda) with_lambda.emplace(objective.with_lambda(*options.lambda));
   const Objective& used = with_lambda ? *with_lambda : objective;
   search(used, seed, options, hooks, search_all, until, ws, result);
-  improve_posture(used, seed, options, hooks, until, ws, result);
+  if (options.posture.kind == PostureKind::kNone) return;
+  // A solve without a budget of its own (first, no time_budget_ms) gives its posture phase the
+  // search default, from when the phase starts.
+  const Deadline posture_until =
+      budget ? until
+             : Deadline::earlier(deadline,
+                                 Deadline::after(Deadline::Clock::now(), kDefaultSearchBudgetMs));
+  improve_posture(used, seed, options, hooks, posture_until, ws, result);
 }
 
 void Solver::improve_posture(const Objective& objective,

@@ -181,6 +181,8 @@ const char* to_string(TrackingPhase phase) {
       return "near_restart";
     case TrackingPhase::kRandomRestart:
       return "random_restart";
+    case TrackingPhase::kNotSolved:
+      return "not_solved";
   }
   return "unknown";
 }
@@ -223,6 +225,7 @@ Trajectory solve_trajectory(const Robot& robot, const std::vector<TimedPose>& pa
     if (path_deadline.passed()) {
       // Not solved: the robot holds its last converged solution.
       result.q = converged;
+      point.phase = TrackingPhase::kNotSolved;
       result.status = SolveStatus::kTimeLimit;
       result.iterations = 0;
       result.elapsed_us = 0.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
 #include <exception>
 #include <limits>
@@ -129,11 +130,16 @@ SearchHooks python_hooks(const py::handle& accept, const py::handle& cost) {
   return hooks;
 }
 
-// An options keyword's number: an int or a float, never a bool (True is not 1 ms); ValueError
-// naming the option otherwise. The range rules are the options type's problem().
+// A Python or numpy bool, which options never take as a number (True is not 1 ms).
+bool is_bool(const py::handle& value) {
+  return py::isinstance<py::bool_>(value) ||
+         py::isinstance(value, py::module_::import("numpy").attr("bool_"));
+}
+
+// An options keyword's number: an int or a float (numpy's too), never a bool; ValueError naming
+// the option otherwise. The range rules are the options type's problem().
 double option_number(const py::handle& value, const std::string& key) {
-  if (py::isinstance<py::bool_>(value) || !PyNumber_Check(value.ptr()) ||
-      py::isinstance<py::str>(value)) {
+  if (is_bool(value) || !PyNumber_Check(value.ptr()) || py::isinstance<py::str>(value)) {
     throw py::value_error("option '" + key + "' must be a number, got " +
                           std::string(py::repr(value)));
   }
@@ -152,22 +158,37 @@ std::optional<double> option_number_or_none(const py::handle& value, const std::
   return option_number(value, key);
 }
 
-// An options keyword's integer, within [lowest, highest] (the C++ field's type), never a bool;
-// ValueError naming the option otherwise, so nothing is truncated.
+// An options keyword's integer (anything with __index__, numpy's too), within the C++ field's
+// type, never a bool; ValueError naming the option otherwise, so nothing is truncated.
 template <class Integer>
 Integer option_integer(const py::handle& value, const std::string& key,
                        Integer lowest = std::numeric_limits<Integer>::min()) {
   constexpr Integer highest = std::numeric_limits<Integer>::max();
-  if (py::isinstance<py::bool_>(value) || !py::isinstance<py::int_>(value)) {
+  if (is_bool(value) || PyIndex_Check(value.ptr()) == 0) {
     throw py::value_error("option '" + key + "' must be an integer, got " +
                           std::string(py::repr(value)));
   }
-  const py::int_ number = value.cast<py::int_>();
+  const auto number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+  if (!number) throw py::error_already_set();
   if (number < py::int_(lowest) || number > py::int_(highest)) {
     throw py::value_error("option '" + key + "' must be an integer in [" + std::to_string(lowest) +
                           ", " + std::to_string(highest) + "], got " + std::string(py::str(value)));
   }
-  return value.cast<Integer>();
+  return number.cast<Integer>();
+}
+
+// A problem() of SolverOptions in the Python keywords' names (posture.max_steps is
+// max_posture_steps, lambda is lambda_, …).
+std::string in_keyword_terms(std::string problem) {
+  for (const auto& [field, keyword] :
+       {std::pair{"'posture.max_steps'", "'max_posture_steps'"},
+        std::pair{"'posture.weights'", "'posture_weights'"},
+        std::pair{"'posture.preferred'", "'preferred'"}, std::pair{"'lambda'", "'lambda_'"}}) {
+    if (const std::size_t at = problem.find(field); at != std::string::npos) {
+      problem.replace(at, std::strlen(field), keyword);
+    }
+  }
+  return problem;
 }
 
 // The SolverOptions a Python Solver for `robot` takes as keywords, one keyword per field:
@@ -230,7 +251,7 @@ SolverOptions solver_options(const Robot& robot, const py::kwargs& kwargs,
   }
   std::string problem = options.problem();
   if (problem.empty()) problem = posture_problem(robot, options.posture);
-  if (!problem.empty()) throw py::value_error(problem);
+  if (!problem.empty()) throw py::value_error(in_keyword_terms(std::move(problem)));
   return options;
 }
 
@@ -863,7 +884,8 @@ void bind_solver(py::module_& m) {
       .def_readonly("status", &TrajectoryResult::status, "N status strings.")
       .def_readonly("phase", &TrajectoryResult::phase,
                     "N strings, how each q was found: 'warm_start' (from the previous solution), "
-                    "'near_restart' (a seed near it) or 'random_restart'.")
+                    "'near_restart' (a seed near it), 'random_restart', or 'not_solved' (the "
+                    "path's budget was spent before it).")
       .def_readonly("jump", &TrajectoryResult::jump,
                     "(N,) bool array: a joint moved more than jump_rad since the previous point.")
       .def_readonly("branch_change", &TrajectoryResult::branch_change,

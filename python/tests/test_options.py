@@ -30,9 +30,7 @@ def test_solver_keywords_follow_the_table(ur5, keyword, value, valid):
     if valid:
         screwik.Solver(ur5, **{keyword: value})
     else:
-        name = "lambda" if keyword == "lambda_" else keyword
-        name = "posture.max_steps" if name == "max_posture_steps" else name
-        with pytest.raises(ValueError, match=f"option '{name}'"):
+        with pytest.raises(ValueError, match=f"option '{keyword}'"):
             screwik.Solver(ur5, **{keyword: value})
 
 
@@ -56,6 +54,8 @@ def test_tracking_keywords_follow_the_table(ur5, keyword, value, valid):
         ("random_seed", -1),
         ("max_iterations", True),
         ("time_budget_ms", True),
+        ("time_budget_ms", np.True_),
+        ("max_restarts", np.bool_(False)),
         ("tol_rot", False),
         ("max_iterations", 2.0),
         ("tol_pos", "0.1"),
@@ -71,6 +71,12 @@ def test_the_largest_values_of_each_field_are_kept_whole(ur5):
     options = screwik.Solver(ur5, max_iterations=2**31 - 1, random_seed=2**64 - 1).options
     assert options["max_iterations"] == 2**31 - 1
     assert options["random_seed"] == 2**64 - 1
+
+
+def test_numpy_numbers_are_numbers(ur5):
+    options = screwik.Solver(ur5, max_restarts=np.int64(7), time_budget_ms=np.float32(2.5)).options
+    assert options["max_restarts"] == 7
+    assert options["time_budget_ms"] == 2.5
 
 
 def test_an_axis_goal_tilted_by_ninety_degrees_reads_half_pi(ur5):

@@ -317,7 +317,8 @@ def test_a_changed_chunk_fails_its_hash_before_any_solving(ur5, tmp_path, monkey
     with pytest.raises(ValueError, match=r"chunk-000000\.npz: its content does not match"):
         reachability.build_map(ur5, 3, 4, out, workers=0, chunk_voxels=4, progress=False)
     assert calls == []
-    # Intact chunks are resumed from: only the 5 chunks not on disk are solved (7 in all).
+    # Intact chunks are resumed from: chunk 0 removed, chunk 1 kept, the 6 not on disk are solved
+    # (7 in all).
     chunk.unlink()
     result = reachability.build_map(ur5, 3, 4, out, workers=0, chunk_voxels=4, progress=False)
     assert len(calls) == 6

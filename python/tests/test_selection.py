@@ -102,8 +102,8 @@ def test_a_preferred_configuration_is_approached(rng):
     ({"posture": "upright"}, "posture must be one of 'none', 'preferred', 'manipulability'"),
     ({"preferred": [0.0, 0.0]}, "preferred needs 6 joint values"),
     ({"preferred": [0.0, 0.0, 0.0, np.nan, 0.0, 0.0]}, "preferred: value 3 is NaN"),
-    ({"posture_weights": [1.0, 1.0, -1.0, 1.0, 1.0, 1.0]}, "option 'posture.weights' value 3"),
-    ({"max_posture_steps": -1}, "option 'posture.max_steps' must be an integer >= 0"),
+    ({"posture_weights": [1.0, 1.0, -1.0, 1.0, 1.0, 1.0]}, "option 'posture_weights' value 3"),
+    ({"max_posture_steps": -1}, "option 'max_posture_steps' must be an integer >= 0"),
 ])
 def test_bad_selection_and_posture_options_are_value_errors(ur5, options, match):
     with pytest.raises(ValueError, match=match):

@@ -268,6 +268,7 @@ std::vector<BadInput> cases() {
       {"tol_rot_negative", {}, with({"--tol-rot", "-1"}), 2, {"--tol-rot"}},
       {"tol_pos_infinite", {}, with({"--tol-pos", "inf"}), 2, {"--tol-pos"}},
       {"tol_angle_nan", {}, with({"--tol-angle", "nan"}), 2, {"--tol-angle"}},
+      {"tol_angle_infinite", {}, with({"--tol-angle", "inf"}), 2, {"--tol-angle"}},
       {"tol_angle_with_tol_rot",
        {},
        with({"--tol-angle", "1e-5", "--tol-rot", "1e-5"}),

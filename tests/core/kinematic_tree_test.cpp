@@ -160,6 +160,7 @@ TEST(KinematicTreeTest, LinkJacobiansMatchFiniteDifferences) {
     SCOPED_TRACE(name);
     const int link = robot.link_index(name);
     const Eigen::Matrix<double, 6, Eigen::Dynamic> Js = space_jacobian(robot, link, q, ws);
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> Jb = body_jacobian(robot, link, q, ws);
     const Eigen::Matrix4d T = frame_pose(robot, link, q, ws).matrix();
     for (int i = 0; i < robot.dof(); ++i) {
       Workspace fd(robot);
@@ -173,9 +174,13 @@ TEST(KinematicTreeTest, LinkJacobiansMatchFiniteDifferences) {
       expected << vee(twist.topLeftCorner<3, 3>()), twist.topRightCorner<3, 1>();
       EXPECT_LT((Js.col(i) - expected).norm(), 1e-7)
           << Js.col(i).transpose() << " vs " << expected.transpose();
+      // The body twist T⁻¹ dT, from the same differences, not from Js.
+      const Eigen::Matrix4d body = inverse_se3(T) * dT;
+      Vector6d expected_body;
+      expected_body << vee(body.topLeftCorner<3, 3>()), body.topRightCorner<3, 1>();
+      EXPECT_LT((Jb.col(i) - expected_body).norm(), 1e-7)
+          << Jb.col(i).transpose() << " vs " << expected_body.transpose();
     }
-    const Eigen::Matrix<double, 6, Eigen::Dynamic> Jb = body_jacobian(robot, link, q, ws);
-    EXPECT_LT((Jb - adjoint(inverse_se3(T)) * Js).norm(), 1e-12);
   }
 }
 

@@ -88,6 +88,8 @@ class Robot {
   int link_index(std::string_view link) const;
   int base_link() const { return base_link_; }
   int tip_link() const { return tip_link_; }
+  // True when no tip link was named and the one leaf below the base was taken.
+  bool tip_is_the_one_leaf() const { return tip_is_the_one_leaf_; }
   // The tree joint of chain joint i, and the chain index of a tree joint (-1: on no chain).
   int tree_joint_of(int chain_joint) const;
   int chain_index_of(int tree_joint) const;
@@ -160,6 +162,7 @@ class Robot {
   std::vector<std::string> link_names_;
   int base_link_ = 0;
   int tip_link_ = 0;
+  bool tip_is_the_one_leaf_ = false;
   std::vector<int> tree_joint_of_;   // per chain joint
   std::vector<int> chain_index_of_;  // per tree joint
   std::vector<double> rest_values_;  // per tree joint

@@ -44,8 +44,9 @@ inline constexpr double kSameSolutionDistance = 1e-3;
 // token to the whole search, and time_budget_ms is the budget of the whole solve (chain, restarts
 // and posture phase together): the Solver starts one Deadline (deadline.hpp) when the solve starts
 // and every run reads it. Unset, a search (a selection other than first, solve_all, a cost hook)
-// or a posture phase is bounded by kDefaultSearchBudgetMs, and kFirst without a posture by
-// max_iterations and max_restarts alone. 0 is one step of the first backend.
+// is bounded by kDefaultSearchBudgetMs, kFirst by max_iterations and max_restarts alone, and a
+// posture phase by what is left of the search's budget, else (kFirst) by kDefaultSearchBudgetMs
+// from its own start. 0 is one step of the first backend.
 struct SolverOptions : RunOptions {
   // Replaces the objective's λ (eq. 22) for every backend of the chain; unset keeps it. The
   // Solver builds the objective with it once per solve.
@@ -77,9 +78,9 @@ struct SolverOptions : RunOptions {
   std::string problem() const;
 };
 
-// The budget a solve with `options` has in ms, searching (`search`: a selection other than
-// first, solve_all or a cost hook) or not: options.time_budget_ms, else kDefaultSearchBudgetMs
-// for a search or a posture phase, else none.
+// The budget of the search of a solve with `options` in ms, searching (`search`: a selection
+// other than first, solve_all or a cost hook) or not: options.time_budget_ms, else
+// kDefaultSearchBudgetMs for a search, else none.
 std::optional<double> solve_budget_ms(const SolverOptions& options, bool search);
 
 // Why `limits` cannot be a robot's consistency limits (SolverOptions::consistency_limits: empty,

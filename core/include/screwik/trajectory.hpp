@@ -22,9 +22,10 @@ struct TimedPose {
 };
 
 // How a point's solution was found: from the previous solution, from a seed drawn near it, or by
-// the Solver's random restarts (closest to the previous solution).
-enum class TrackingPhase { kWarmStart, kNearRestart, kRandomRestart };
-// "warm_start", "near_restart", "random_restart".
+// the Solver's random restarts (closest to the previous solution); kNotSolved: no attempt was
+// made, the path's budget being spent (TrackingOptions::path_budget_ms).
+enum class TrackingPhase { kWarmStart, kNearRestart, kRandomRestart, kNotSolved };
+// "warm_start", "near_restart", "random_restart", "not_solved".
 const char* to_string(TrackingPhase phase);
 
 struct TrajectoryPoint {

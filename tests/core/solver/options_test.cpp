@@ -133,7 +133,7 @@ struct PostureCase {
 };
 
 // Without a budget, the search default (5 ms) bounds the posture phase too: at most 1 + 5 / 2
-// runs of 2 ms, where the steps alone would make 1 + 7.
+// + 1 runs of 2 ms, where the steps alone would make 1 + 7.
 TEST(OneDeadline, ThePostureDefaultBudgetBoundsThePosturePhase) {
   PostureCase unbounded;
   unbounded.options.time_budget_ms = std::numeric_limits<double>::infinity();
@@ -149,6 +149,16 @@ TEST(OneDeadline, ThePostureDefaultBudgetBoundsThePosturePhase) {
   budgeted.options.time_budget_ms = 3.0;
   ASSERT_TRUE(budgeted.solve().converged());
   EXPECT_LE(budgeted.backend->runs, 3);
+}
+
+// The posture's default bounds the posture phase alone: a first solve without a budget still
+// makes all its restarts before it (6 runs of 2 ms that never converge, more than 5 ms).
+TEST(OneDeadline, ThePostureDefaultLeavesTheSearchOfAFirstSolveUnbounded) {
+  PostureCase failing;
+  failing.backend = std::make_shared<CountingBackend>("count", 2000.0, SolveStatus::kLocalMinimum);
+  failing.options.max_restarts = 5;
+  EXPECT_FALSE(failing.solve().converged());
+  EXPECT_EQ(failing.backend->runs, 6);
 }
 
 // λ has one owner per solve: every run of every backend of the chain, from the seed and from every
@@ -254,6 +264,8 @@ TEST(OneDeadline, ThePathStopsAtItsBudget) {
     EXPECT_EQ(point.status, SolveStatus::kTimeLimit);
   }
   // The points after the budget were not solved: the robot holds its seed.
+  EXPECT_EQ(trajectory.points.front().phase, TrackingPhase::kWarmStart);
+  EXPECT_EQ(trajectory.points.back().phase, TrackingPhase::kNotSolved);
   EXPECT_EQ(trajectory.points.back().iterations, 0);
   EXPECT_TRUE(trajectory.points.back().q.isApprox(bounded.robot.nominal_configuration()));
 }

@@ -18,11 +18,12 @@
 // (shorter slices cost LMA most of its successes within a 5 ms budget; docs/benchmark.md). Under
 // a time budget, a slice is one iteration long once what is left of the budget may not hold a
 // full slice (timed from the workspace's earlier slices), so that a run overruns its budget by
-// at most about one iteration. A run that can be stopped (RunOptions::stop, which a Solver sets from SolverOptions::stop)
-// uses slices of at most kStoppableSliceIterations, and ends within one slice of the request.
-// That bound is the default slice, so that a run that can be stopped (every Python batch and
-// trajectory, for Ctrl-C) solves as one that cannot: LMA in slices of 10 converged on none of
-// 300 random UR5 targets at Err_R <= 1e-5, against 88 % in slices of 50 (docs/benchmark.md).
+// at most about one iteration. A run that can be stopped (RunOptions::stop, which a Solver's
+// SolverOptions inherit) uses slices of at most kStoppableSliceIterations, and ends within one
+// slice of the request. That bound is the default slice, so that a run that can be stopped (every
+// Python batch and trajectory, for Ctrl-C) solves as one that cannot: LMA in slices of 10 converged
+// on none of 300 random UR5 targets at Err_R <= 1e-5, against 88 % in slices of 50
+// (docs/benchmark.md).
 //
 // KDL's own eps is set from our tolerances so that KDL does not stop before they hold: NR_JL
 // tests each twist component, so eps = min(tol_pos/√3, tol_rot/√6); LMA tests the weighted twist
